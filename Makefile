@@ -1,0 +1,36 @@
+# DAMN for ROS 1: the two commands are `make demo` and `make test` (see README.md).
+# Debian's ROS needs Debian's python3: /usr/bin goes first on PATH for every recipe.
+SHELL := /bin/bash
+export PATH := /usr/bin:/bin:/usr/sbin:/sbin:$(PATH)
+export ROS_HOME ?= $(CURDIR)/build/ros_home
+export ROS_PYTHON_VERSION := 3
+JOBS ?= 2
+BUILD_TYPE ?= Release
+CATKIN_MAKE := catkin_make -DPYTHON_EXECUTABLE=/usr/bin/python3 -DCMAKE_BUILD_TYPE=$(BUILD_TYPE) -DCATKIN_WHITELIST_PACKAGES=
+# Seconds the demo runs for; 0 = until Ctrl-C.
+DURATION ?= 0
+
+.PHONY: all deps build test demo bench install clean
+
+all: build
+
+deps:
+	scripts/install_deps.sh
+
+build: deps
+	$(CATKIN_MAKE) -j$(JOBS)
+
+test: build
+	scripts/run_tests.sh -j$(JOBS)
+
+demo: build
+	source devel/setup.bash && roslaunch launch/demo.launch duration:=$(DURATION)
+
+bench: build
+	scripts/run_bench.sh -j$(JOBS)
+
+install: deps
+	$(CATKIN_MAKE) -j$(JOBS) install
+
+clean:
+	rm -rf build devel install

@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# Builds and runs every catkin test (gtest, rostest, nose), then prints one line per test
+# suite and a final "N passed, N failed" line. Exits non-zero if any test failed, errored,
+# or did not run (catkin writes a failing result for a test whose result file is missing).
+set -uo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+cd "$root"
+export PATH=/usr/bin:/bin:/usr/sbin:/sbin:$PATH
+jobs=${1:--j2}
+results="$root/build/test_results"
+rm -rf "$results"
+mkdir -p "$root/test_artifacts"
+source devel/setup.bash
+set +e
+catkin_make -DPYTHON_EXECUTABLE=/usr/bin/python3 -DCATKIN_WHITELIST_PACKAGES= "$jobs" tests || { echo "run_tests: building the tests failed"; echo "0 passed, 1 failed"; exit 1; }
+# One test at a time (-j1): rostests each start their own master and share the CPU.
+catkin_make -DPYTHON_EXECUTABLE=/usr/bin/python3 -DCATKIN_WHITELIST_PACKAGES= -j1 run_tests
+rc=$?
+set -e
+/usr/bin/python3 "$root/scripts/test_summary.py" "$results"
+summary_rc=$?
+if [ $rc -ne 0 ] && [ $summary_rc -eq 0 ]; then
+  echo "run_tests: catkin_make run_tests exited $rc"
+  exit $rc
+fi
+exit $summary_rc

@@ -1,0 +1,15 @@
+cmake_minimum_required(VERSION 3.10)
+project(damn_msgs)
+
+find_package(catkin REQUIRED COMPONENTS message_generation std_msgs)
+
+add_message_files(FILES
+  VoteArray.msg
+  BehaviorState.msg
+  ArbiterState.msg
+  Command.msg
+)
+add_service_files(FILES SetWeights.srv)
+generate_messages(DEPENDENCIES std_msgs)
+
+catkin_package(CATKIN_DEPENDS message_runtime std_msgs)
