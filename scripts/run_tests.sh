@@ -12,10 +12,11 @@ rm -rf "$results"
 mkdir -p "$root/test_artifacts"
 source devel/setup.bash
 set +e
-catkin_make -DPYTHON_EXECUTABLE=/usr/bin/python3 -DCATKIN_WHITELIST_PACKAGES= "$jobs" tests || { echo "run_tests: building the tests failed"; echo "0 passed, 1 failed"; exit 1; }
+catkin_make -DPYTHON_EXECUTABLE=/usr/bin/python3 -DCATKIN_WHITELIST_PACKAGES= -DCATKIN_BLACKLIST_PACKAGES= "$jobs" tests || { echo "run_tests: building the tests failed"; echo "0 passed, 1 failed"; exit 1; }
 # One test at a time (-j1): rostests each start their own master and share the CPU.
-catkin_make -DPYTHON_EXECUTABLE=/usr/bin/python3 -DCATKIN_WHITELIST_PACKAGES= -j1 run_tests
+catkin_make -DPYTHON_EXECUTABLE=/usr/bin/python3 -DCATKIN_WHITELIST_PACKAGES= -DCATKIN_BLACKLIST_PACKAGES= -j1 run_tests
 rc=$?
+/usr/bin/python3 "$root/scripts/check_deps.py" --junit "$results/workspace/check_deps.xml" || rc=1
 set -e
 /usr/bin/python3 "$root/scripts/test_summary.py" "$results"
 summary_rc=$?

@@ -1,0 +1,82 @@
+cmake_minimum_required(VERSION 3.10)
+project(damn_arbiter)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+add_compile_options(-Wall -Wextra)
+
+find_package(catkin REQUIRED COMPONENTS
+  damn_msgs diagnostic_updater dynamic_reconfigure geometry_msgs nodelet pluginlib roscpp std_msgs std_srvs)
+
+catkin_python_setup()
+generate_dynamic_reconfigure_options(cfg/Arbiter.cfg)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES damn_arbiter_core damn_arbiter_nodelets
+  CATKIN_DEPENDS damn_msgs diagnostic_updater dynamic_reconfigure geometry_msgs nodelet roscpp std_msgs std_srvs
+)
+
+# The arbitration algorithms: plain C++, no ROS types.
+add_library(damn_arbiter_core
+  src/core/arbiter_core.cpp
+  src/core/arbiter_params.cpp
+  src/core/arbitration_mode.cpp
+  src/core/command_space.cpp
+  src/core/fusion.cpp
+  src/core/gaussian_smoother.cpp
+  src/core/peak.cpp
+  src/core/resample.cpp
+  src/core/vote_validation.cpp
+)
+target_include_directories(damn_arbiter_core PUBLIC include)
+set_target_properties(damn_arbiter_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# Thin ROS wrappers.
+add_library(damn_arbiter_nodelets
+  src/nodelets/arbiter_nodelet.cpp
+  src/nodelets/command_mux_nodelet.cpp
+  src/nodelets/ros_params.cpp
+)
+target_include_directories(damn_arbiter_nodelets PUBLIC include ${catkin_INCLUDE_DIRS})
+target_link_libraries(damn_arbiter_nodelets damn_arbiter_core ${catkin_LIBRARIES})
+add_dependencies(damn_arbiter_nodelets ${PROJECT_NAME}_gencfg ${catkin_EXPORTED_TARGETS})
+
+catkin_install_python(PROGRAMS
+  scripts/mode_manager
+  scripts/scripted_behavior
+  scripts/command_monitor
+  DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+
+install(TARGETS damn_arbiter_core damn_arbiter_nodelets
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  find_package(rostest REQUIRED)
+  catkin_add_gtest(test_core
+    test/test_fusion.cpp test/test_peak.cpp test/test_resample.cpp test/test_arbiter_core.cpp)
+  target_link_libraries(test_core damn_arbiter_core gtest_main)
+
+  catkin_add_nosetests(test/test_weight_sets.py)
+
+  add_rostest(test/arbiter.test)
+  add_rostest(test/bad_config.test)
+
+  # Benchmarks are built with the tests and run by `make bench` (bench/run.sh), not by `make test`.
+  find_package(benchmark QUIET)
+  if(benchmark_FOUND)
+    add_executable(bench_fusion bench/bench_fusion.cpp)
+    target_link_libraries(bench_fusion damn_arbiter_core benchmark::benchmark)
+    add_dependencies(tests bench_fusion)
+  endif()
+  add_executable(bench_latency bench/bench_latency.cpp)
+  target_link_libraries(bench_latency ${catkin_LIBRARIES})
+  target_include_directories(bench_latency PRIVATE ${catkin_INCLUDE_DIRS})
+  add_dependencies(bench_latency ${catkin_EXPORTED_TARGETS})
+  add_dependencies(tests bench_latency)
+endif()

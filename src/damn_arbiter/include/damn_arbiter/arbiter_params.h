@@ -1,0 +1,40 @@
+#pragma once
+// Every parameter of one 1-D arbiter, with its unit and default, validated in one place.
+// The nodelet reads them from the private namespace (~min, ~behaviors/<name>/weight, ...);
+// see damn_arbiter/README.md for the ROS names.
+#include <string>
+#include <vector>
+
+#include "damn_arbiter/arbitration_mode.h"
+
+namespace damn_arbiter {
+
+struct BehaviorParams {
+  std::string name;
+  double weight = 1.0;   // >= 0; relative voting strength (normalized by the sum of fresh weights)
+  bool veto = false;     // options it votes -1 on can never be chosen
+  bool safety = false;   // a safety behavior: if every safety behavior is stale, the result is invalid
+};
+
+struct ArbiterParams {
+  std::string space = "turn";     // command space name; topics are damn/<space>/votes and /state
+  double min = -0.2;              // command value of the first option (turn: curvature 1/m)
+  double max = 0.2;               // command value of the last option
+  int count = 81;                 // number of options, >= 2
+  double rate = 10.0;             // Hz, arbitration cycles (paper: 10 Hz)
+  double smoothing_sigma = 0.01;  // Gaussian sigma in command units; 0 = off
+  double vote_timeout = 1.0;      // s, votes older than this (or their own lifetime) are stale
+  ArbitrationMode mode = ArbitrationMode::kDamn;
+  double fallback_command = 0.0;  // command reported when the result is invalid
+  bool cycle_on_vote = true;      // also run a cycle as soon as a vote arrives (low latency)
+  std::vector<BehaviorParams> behaviors;
+
+  // Defaults of the named space: turn = [-0.2, 0.2] 1/m x 81, sigma 0.01;
+  // speed = [0, 5] m/s x 51, sigma 0.1; any other name gets the turn defaults.
+  static ArbiterParams defaultsFor(const std::string& space);
+
+  // "" if usable, else "<parameter>: <what is wrong>" for the first problem found.
+  std::string check() const;
+};
+
+}  // namespace damn_arbiter

@@ -1,0 +1,45 @@
+#pragma once
+// Why a behavior's vote message is rejected. A rejected message is dropped whole; the
+// behavior's last good votes stay until they expire.
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace damn_arbiter {
+
+enum class RejectReason {
+  kNone = 0,
+  kUnknownBehavior,  // name not configured on this arbiter
+  kEmpty,            // no votes
+  kTooFewVotes,      // one vote: its grid spacing is undefined
+  kTooManyVotes,     // more than kMaxVotes
+  kNonFinite,        // NaN or Inf in votes, min or max
+  kBadRange,         // min >= max
+  kOutOfRange,       // a vote outside [-1, 1]
+  kBadLifetime,      // negative or non-finite lifetime
+  kFutureStamp,      // stamped more than vote_timeout after the arbiter's clock
+  kCount
+};
+
+constexpr std::size_t kRejectReasonCount = static_cast<std::size_t>(RejectReason::kCount);
+constexpr std::size_t kMaxVotes = 100000;
+
+// Short machine-friendly name, e.g. "non_finite".
+const char* reasonName(RejectReason r);
+// A sentence for log messages, e.g. "votes contain NaN or Inf".
+const char* reasonText(RejectReason r);
+
+// A behavior's vote message, without ROS types.
+struct Ballot {
+  std::string behavior;
+  double stamp = 0.0;     // s, when the votes were computed
+  double lifetime = 0.0;  // s, 0 = the arbiter's vote_timeout
+  double min = 0.0, max = 0.0;
+  std::vector<float> votes;
+};
+
+// Checks everything that does not depend on the arbiter's configuration (behavior names
+// and the clock are checked by the arbiter).
+RejectReason checkBallot(const Ballot& ballot);
+
+}  // namespace damn_arbiter

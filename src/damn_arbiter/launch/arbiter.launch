@@ -1,0 +1,13 @@
+<launch>
+  <!-- Turn and speed arbiters and the command mux in one nodelet manager (package copy;
+       the user-facing one is the workspace's launch/arbiter.launch). -->
+  <arg name="config" default="$(find damn_arbiter)/config/arbiter.yaml" doc="YAML with turn_arbiter, speed_arbiter, command_mux sections"/>
+  <arg name="manager" default="damn_manager" doc="nodelet manager name"/>
+  <arg name="start_manager" default="true" doc="false: load into an existing manager"/>
+
+  <node if="$(arg start_manager)" pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager" output="screen" required="true"/>
+  <rosparam command="load" file="$(arg config)"/>
+  <node pkg="nodelet" type="nodelet" name="turn_arbiter" args="load damn_arbiter/Arbiter $(arg manager)" output="screen" required="true"/>
+  <node pkg="nodelet" type="nodelet" name="speed_arbiter" args="load damn_arbiter/Arbiter $(arg manager)" output="screen" required="true"/>
+  <node pkg="nodelet" type="nodelet" name="command_mux" args="load damn_arbiter/CommandMux $(arg manager)" output="screen" required="true"/>
+</launch>

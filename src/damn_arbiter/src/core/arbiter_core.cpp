@@ -1,0 +1,135 @@
+#include "damn_arbiter/arbiter_core.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <stdexcept>
+
+#include "damn_arbiter/resample.h"
+
+namespace damn_arbiter {
+
+namespace {
+const ArbiterParams& checked(const ArbiterParams& p) {
+  const std::string err = p.check();
+  if (!err.empty()) throw std::invalid_argument(err);
+  return p;
+}
+}  // namespace
+
+std::uint64_t BehaviorStatus::rejectedTotal() const {
+  return std::accumulate(rejected.begin(), rejected.end(), std::uint64_t{0});
+}
+
+ArbiterCore::ArbiterCore(const ArbiterParams& params)
+    : params_(checked(params)),
+      space_(CommandSpace::line(params.min, params.max, params.count)),
+      fusion_(space_, {params.smoothing_sigma}) {
+  for (const BehaviorParams& b : params_.behaviors) {
+    BehaviorStatus s;
+    s.params = b;
+    s.votes.assign(space_.size(), 0.0f);
+    behaviors_.push_back(s);
+  }
+  // Before any command, ties go towards 0 (straight ahead / standing still) where possible.
+  previous_ = {std::min(std::max(0.0, params_.min), params_.max)};
+  result_.command = params_.fallback_command;
+}
+
+BehaviorStatus* ArbiterCore::find(const std::string& name) {
+  for (BehaviorStatus& b : behaviors_)
+    if (b.params.name == name) return &b;
+  return nullptr;
+}
+
+RejectReason ArbiterCore::submit(const Ballot& ballot, double now) {
+  BehaviorStatus* b = find(ballot.behavior);
+  if (!b) {
+    ++unknown_[ballot.behavior];
+    return RejectReason::kUnknownBehavior;
+  }
+  RejectReason r = checkBallot(ballot);
+  if (r == RejectReason::kNone && ballot.stamp - now > params_.vote_timeout) r = RejectReason::kFutureStamp;
+  if (r != RejectReason::kNone) {
+    ++b->rejected[static_cast<std::size_t>(r)];
+    return r;
+  }
+  const CommandSpace from = CommandSpace::line(ballot.min, ballot.max, static_cast<int>(ballot.votes.size()));
+  resample(from, ballot.votes, space_, &b->votes);
+  b->has_votes = true;
+  b->stamp = ballot.stamp;
+  b->lifetime = ballot.lifetime > 0.0 ? ballot.lifetime : 0.0;
+  ++b->accepted;
+  if (b->last_receipt >= 0.0 && now > b->last_receipt) {
+    const double inst = 1.0 / (now - b->last_receipt);
+    b->rate_hz = b->rate_hz > 0.0 ? 0.8 * b->rate_hz + 0.2 * inst : inst;
+  }
+  b->last_receipt = now;
+  return RejectReason::kNone;
+}
+
+const ArbitrationResult& ArbiterCore::arbitrate(double now) {
+  inputs_.clear();
+  bool any_safety = false, safety_fresh = false;
+  for (BehaviorStatus& b : behaviors_) {
+    b.age = b.has_votes ? now - b.stamp : -1.0;
+    const double lifetime = b.lifetime > 0.0 ? b.lifetime : params_.vote_timeout;
+    b.active = b.has_votes && b.age <= lifetime;
+    any_safety |= b.params.safety;
+    if (!b.active) continue;
+    safety_fresh |= b.params.safety;
+    inputs_.push_back(Contribution{&b.votes, b.params.weight, b.params.veto});
+  }
+  result_.stamp = now;
+  fusion_.fuse(inputs_, params_.mode, previous_, &result_.fusion);
+  FusionResult& f = result_.fusion;
+  if (f.valid && any_safety && !safety_fresh) {
+    f.valid = false;
+    f.reason = "no safety behavior has fresh votes";
+    f.peak_index = -1;
+  }
+  if (f.valid) {
+    result_.command = f.command[0];
+    previous_ = f.command;
+  } else {
+    result_.command = params_.fallback_command;
+  }
+  return result_;
+}
+
+bool ArbiterCore::setWeights(const std::vector<std::string>& names, const std::vector<double>& weights,
+                             const std::string& set_name, std::string* message) {
+  if (names.size() != weights.size()) {
+    *message = "behaviors and weights differ in length";
+    return false;
+  }
+  std::vector<BehaviorStatus*> targets;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    BehaviorStatus* b = find(names[i]);
+    if (!b) {
+      *message = "unknown behavior '" + names[i] + "'";
+      return false;
+    }
+    if (!std::isfinite(weights[i]) || weights[i] < 0.0) {
+      *message = "weight of '" + names[i] + "' must be finite and >= 0";
+      return false;
+    }
+    targets.push_back(b);
+  }
+  for (std::size_t i = 0; i < targets.size(); ++i) targets[i]->params.weight = weights[i];
+  weight_set_ = set_name;
+  *message = "set " + std::to_string(names.size()) + " weights";
+  return true;
+}
+
+void ArbiterCore::setSmoothingSigma(double sigma) {
+  fusion_ = Fusion(space_, {sigma});  // throws before anything changes
+  params_.smoothing_sigma = sigma;
+}
+
+void ArbiterCore::setVoteTimeout(double timeout) {
+  if (!std::isfinite(timeout) || timeout <= 0.0) throw std::invalid_argument("vote_timeout: must be > 0 s");
+  params_.vote_timeout = timeout;
+}
+
+}  // namespace damn_arbiter

@@ -1,0 +1,41 @@
+#include "damn_arbiter/arbiter_params.h"
+
+#include <cmath>
+#include <set>
+
+namespace damn_arbiter {
+
+ArbiterParams ArbiterParams::defaultsFor(const std::string& space) {
+  ArbiterParams p;
+  p.space = space;
+  if (space == "speed") {
+    p.min = 0.0;
+    p.max = 5.0;
+    p.count = 51;
+    p.smoothing_sigma = 0.1;
+  }
+  return p;
+}
+
+std::string ArbiterParams::check() const {
+  const auto finite = [](double v) { return std::isfinite(v); };
+  if (space.empty() || space.find_first_of("/ ") != std::string::npos)
+    return "space: must be a non-empty name without '/' or spaces";
+  if (!finite(min) || !finite(max)) return "min/max: must be finite";
+  if (!(min < max)) return "min: must be less than max";
+  if (count < 2 || count > 100000) return "count: must be between 2 and 100000";
+  if (!finite(rate) || rate <= 0.0 || rate > 1000.0) return "rate: must be in (0, 1000] Hz";
+  if (!finite(smoothing_sigma) || smoothing_sigma < 0.0) return "smoothing_sigma: must be finite and >= 0";
+  if (!finite(vote_timeout) || vote_timeout <= 0.0) return "vote_timeout: must be > 0 s";
+  if (!finite(fallback_command)) return "fallback_command: must be finite";
+  if (behaviors.empty()) return "behaviors: at least one behavior must be allowed to vote";
+  std::set<std::string> names;
+  for (const BehaviorParams& b : behaviors) {
+    if (b.name.empty()) return "behaviors: a behavior has an empty name";
+    if (!names.insert(b.name).second) return "behaviors/" + b.name + ": listed twice";
+    if (!finite(b.weight) || b.weight < 0.0) return "behaviors/" + b.name + "/weight: must be finite and >= 0";
+  }
+  return "";
+}
+
+}  // namespace damn_arbiter

@@ -1,0 +1,1 @@
+"""Python helpers of damn_arbiter (mode manager weight sets, scripted votes)."""

@@ -1,0 +1,223 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "damn_arbiter/arbiter_core.h"
+
+using namespace damn_arbiter;
+
+namespace {
+ArbiterParams turnParams() {
+  ArbiterParams p = ArbiterParams::defaultsFor("turn");
+  p.smoothing_sigma = 0.0;
+  p.behaviors = {{"avoid", 0.8, false, true}, {"goal", 0.2, false, false}};
+  return p;
+}
+
+// A ballot on [-0.2, 0.2] x 41 peaked (+1) at `peak`, -1 elsewhere far away.
+Ballot peaked(const std::string& name, double stamp, double peak) {
+  Ballot b;
+  b.behavior = name;
+  b.stamp = stamp;
+  b.min = -0.2;
+  b.max = 0.2;
+  for (int i = 0; i < 41; ++i) {
+    const double d = (-0.2 + i * 0.01) - peak;
+    b.votes.push_back(static_cast<float>(2 * std::exp(-d * d / (2 * 0.03 * 0.03)) - 1));
+  }
+  return b;
+}
+}  // namespace
+
+TEST(ArbiterParams, DefaultsPerSpace) {
+  const ArbiterParams turn = ArbiterParams::defaultsFor("turn"), speed = ArbiterParams::defaultsFor("speed");
+  EXPECT_EQ(turn.count, 81);
+  EXPECT_DOUBLE_EQ(turn.min, -0.2);
+  EXPECT_EQ(speed.count, 51);
+  EXPECT_DOUBLE_EQ(speed.max, 5.0);
+  EXPECT_DOUBLE_EQ(speed.vote_timeout, 1.0);
+  EXPECT_DOUBLE_EQ(speed.rate, 10.0);
+}
+
+TEST(ArbiterParams, CheckNamesTheParameter) {
+  ArbiterParams p = turnParams();
+  EXPECT_EQ(p.check(), "");
+  p.min = 0.3;
+  EXPECT_EQ(p.check().rfind("min:", 0), 0u) << p.check();
+  p = turnParams();
+  p.count = 1;
+  EXPECT_EQ(p.check().rfind("count:", 0), 0u);
+  p = turnParams();
+  p.rate = 0;
+  EXPECT_EQ(p.check().rfind("rate:", 0), 0u);
+  p = turnParams();
+  p.behaviors[1].weight = -1;
+  EXPECT_EQ(p.check(), "behaviors/goal/weight: must be finite and >= 0");
+  p = turnParams();
+  p.behaviors.push_back(p.behaviors[0]);
+  EXPECT_EQ(p.check(), "behaviors/avoid: listed twice");
+  p = turnParams();
+  p.behaviors.clear();
+  EXPECT_EQ(p.check().rfind("behaviors:", 0), 0u);
+  p = turnParams();
+  p.smoothing_sigma = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(p.check().rfind("smoothing_sigma:", 0), 0u);
+  EXPECT_THROW(ArbiterCore{p}, std::invalid_argument);
+}
+
+TEST(ArbiterCore, FreshVotesFuseStaleOnesExpire) {
+  ArbiterCore core(turnParams());
+  ASSERT_EQ(core.submit(peaked("avoid", 10.0, 0.1), 10.0), RejectReason::kNone);
+  ASSERT_EQ(core.submit(peaked("goal", 10.0, -0.1), 10.0), RejectReason::kNone);
+  const ArbitrationResult& r = core.arbitrate(10.05);
+  ASSERT_TRUE(r.fusion.valid);
+  EXPECT_NEAR(r.command, 0.1, 0.003);
+  EXPECT_TRUE(core.behaviors()[0].active && core.behaviors()[1].active);
+  EXPECT_NEAR(core.behaviors()[0].age, 0.05, 1e-9);
+
+  // avoid keeps voting, goal stops: after goal's 1 s timeout only avoid counts.
+  core.submit(peaked("avoid", 10.9, 0.15), 10.9);
+  core.arbitrate(11.0);
+  EXPECT_TRUE(core.behaviors()[1].active);  // age exactly 1.0 is still fresh
+  core.arbitrate(11.01);
+  EXPECT_FALSE(core.behaviors()[1].active);
+  EXPECT_NEAR(core.last().command, 0.15, 0.003);
+
+  // Everything stale: invalid, fallback command.
+  const ArbitrationResult& none = core.arbitrate(13.0);
+  EXPECT_FALSE(none.fusion.valid);
+  EXPECT_EQ(none.fusion.reason, "no fresh votes");
+  EXPECT_DOUBLE_EQ(none.command, 0.0);
+}
+
+TEST(ArbiterCore, OwnLifetimeOverridesTimeout) {
+  ArbiterCore core(turnParams());
+  Ballot b = peaked("avoid", 0.0, 0.0);
+  b.lifetime = 0.2;
+  core.submit(b, 0.0);
+  EXPECT_TRUE(core.arbitrate(0.19).fusion.valid);
+  EXPECT_FALSE(core.arbitrate(0.21).fusion.valid);
+}
+
+TEST(ArbiterCore, LosingEverySafetyBehaviorIsInvalid) {
+  ArbiterCore core(turnParams());
+  core.submit(peaked("avoid", 0.0, 0.0), 0.0);
+  core.submit(peaked("goal", 1.5, 0.1), 1.5);
+  const ArbitrationResult& r = core.arbitrate(1.6);  // avoid (safety) is 1.6 s old
+  EXPECT_FALSE(r.fusion.valid);
+  EXPECT_EQ(r.fusion.reason, "no safety behavior has fresh votes");
+}
+
+TEST(ArbiterCore, EveryBadInputIsRejectedAndCountedAndLastGoodKept) {
+  ArbiterCore core(turnParams());
+  ASSERT_EQ(core.submit(peaked("avoid", 5.0, 0.05), 5.0), RejectReason::kNone);
+  const std::vector<float> good = core.behaviors()[0].votes;
+
+  auto expectRejected = [&](Ballot b, RejectReason why) {
+    EXPECT_EQ(core.submit(b, 5.0), why) << reasonName(why);
+  };
+  Ballot b = peaked("avoid", 5.0, 0.0);
+  b.votes[3] = std::numeric_limits<float>::quiet_NaN();
+  expectRejected(b, RejectReason::kNonFinite);
+  b = peaked("avoid", 5.0, 0.0);
+  b.votes[3] = std::numeric_limits<float>::infinity();
+  expectRejected(b, RejectReason::kNonFinite);
+  b = peaked("avoid", 5.0, 0.0);
+  b.max = std::numeric_limits<double>::infinity();
+  expectRejected(b, RejectReason::kNonFinite);
+  b = peaked("avoid", 5.0, 0.0);
+  b.votes[0] = 1.5f;
+  expectRejected(b, RejectReason::kOutOfRange);
+  b = peaked("avoid", 5.0, 0.0);
+  b.votes.clear();
+  expectRejected(b, RejectReason::kEmpty);
+  b.votes = {0.5f};
+  expectRejected(b, RejectReason::kTooFewVotes);
+  b = peaked("avoid", 5.0, 0.0);
+  b.min = 0.2;
+  b.max = 0.2;
+  expectRejected(b, RejectReason::kBadRange);
+  b = peaked("avoid", 5.0, 0.0);
+  b.min = 0.3;
+  expectRejected(b, RejectReason::kBadRange);
+  b = peaked("avoid", 6.5, 0.0);  // 1.5 s ahead of the clock, timeout 1 s
+  expectRejected(b, RejectReason::kFutureStamp);
+  b = peaked("avoid", 5.0, 0.0);
+  b.lifetime = -1;
+  expectRejected(b, RejectReason::kBadLifetime);
+  b = peaked("stranger", 5.0, 0.0);
+  expectRejected(b, RejectReason::kUnknownBehavior);
+
+  const BehaviorStatus& avoid = core.behaviors()[0];
+  EXPECT_EQ(avoid.rejectedTotal(), 10u);
+  EXPECT_EQ(avoid.rejected[static_cast<std::size_t>(RejectReason::kNonFinite)], 3u);
+  EXPECT_EQ(avoid.rejected[static_cast<std::size_t>(RejectReason::kBadRange)], 2u);
+  EXPECT_EQ(core.unknownBehaviors().at("stranger"), 1u);
+  EXPECT_EQ(avoid.accepted, 1u);
+  EXPECT_EQ(avoid.votes, good);
+  EXPECT_NEAR(core.arbitrate(5.1).command, 0.05, 0.003);
+  // A slightly future stamp (clock skew under the timeout) is fine.
+  EXPECT_EQ(core.submit(peaked("avoid", 5.5, 0.0), 5.0), RejectReason::kNone);
+}
+
+TEST(ArbiterCore, SetWeightsIsAllOrNothing) {
+  ArbiterCore core(turnParams());
+  core.submit(peaked("avoid", 0.0, 0.1), 0.0);
+  core.submit(peaked("goal", 0.0, -0.1), 0.0);
+  EXPECT_NEAR(core.arbitrate(0.1).command, 0.1, 0.003);
+  std::string msg;
+  EXPECT_FALSE(core.setWeights({"goal", "nobody"}, {0.9, 0.1}, "x", &msg));
+  EXPECT_NE(msg.find("nobody"), std::string::npos);
+  EXPECT_DOUBLE_EQ(core.behaviors()[1].params.weight, 0.2);
+  EXPECT_FALSE(core.setWeights({"goal"}, {-0.1}, "x", &msg));
+  EXPECT_FALSE(core.setWeights({"goal"}, {std::numeric_limits<double>::quiet_NaN()}, "x", &msg));
+  EXPECT_FALSE(core.setWeights({"goal", "avoid"}, {0.9}, "x", &msg));
+  ASSERT_TRUE(core.setWeights({"goal", "avoid"}, {0.9, 0.1}, "road", &msg)) << msg;
+  EXPECT_EQ(core.weightSet(), "road");
+  EXPECT_NEAR(core.arbitrate(0.2).command, -0.1, 0.003);
+}
+
+TEST(ArbiterCore, ModeAndSigmaAtRunTime) {
+  ArbiterCore core(turnParams());
+  core.submit(peaked("avoid", 0.0, 0.1), 0.0);
+  core.submit(peaked("goal", 0.0, -0.1), 0.0);
+  core.setMode(ArbitrationMode::kAverage);
+  EXPECT_NEAR(core.arbitrate(0.1).command, 0.8 * 0.1 + 0.2 * -0.1, 1e-6);
+  core.setMode(ArbitrationMode::kPriority);
+  EXPECT_NEAR(core.arbitrate(0.1).command, 0.1, 0.003);
+  EXPECT_THROW(core.setSmoothingSigma(-1.0), std::invalid_argument);
+  EXPECT_DOUBLE_EQ(core.params().smoothing_sigma, 0.0);
+  EXPECT_NO_THROW(core.setSmoothingSigma(0.02));
+  EXPECT_THROW(core.setVoteTimeout(0.0), std::invalid_argument);
+}
+
+TEST(ArbiterCore, VetoBehaviorBlocksOptions) {
+  ArbiterParams p = turnParams();
+  p.behaviors[0].veto = true;
+  ArbiterCore core(p);
+  Ballot block;  // avoid votes -1 on every right turn (curvature < 0), 0 elsewhere
+  block.behavior = "avoid";
+  block.min = -0.2;
+  block.max = 0.2;
+  for (int i = 0; i < 81; ++i) block.votes.push_back(i < 40 ? -1.0f : 0.0f);
+  core.submit(block, 0.0);
+  core.submit(peaked("goal", 0.0, -0.1), 0.0);
+  const ArbitrationResult& r = core.arbitrate(0.1);
+  ASSERT_TRUE(r.fusion.valid);
+  EXPECT_GE(r.command, 0.0);
+}
+
+TEST(ArbiterCore, SpeedSpaceStopsWhenInvalid) {
+  ArbiterParams p = ArbiterParams::defaultsFor("speed");
+  p.behaviors = {{"limit", 1.0, false, false}};
+  ArbiterCore core(p);
+  Ballot b;
+  b.behavior = "limit";
+  b.min = 0;
+  b.max = 5;
+  b.votes = {-1, -0.5, 0, 0.5, 1, 0.5};  // best: 4 m/s
+  core.submit(b, 0.0);
+  EXPECT_NEAR(core.arbitrate(0.1).command, 4.0, 0.1);
+  EXPECT_DOUBLE_EQ(core.arbitrate(2.0).command, 0.0);
+}

@@ -1,0 +1,65 @@
+#!/usr/bin/env python3
+"""rostest: a bad parameter file makes the Arbiter nodelet fail at start-up, naming the parameter."""
+import subprocess
+import unittest
+
+import rospy
+import rostest
+
+GOOD = {'space': 'turn', 'behaviors': {'a': {'weight': 1.0}}}
+
+CASES = [
+    ('min_ge_max', {'min': 0.3, 'max': 0.2}, '~min'),
+    ('count_type', {'count': 'many'}, '~count'),
+    ('count_small', {'count': 1}, '~count'),
+    ('rate_zero', {'rate': 0.0}, '~rate'),
+    ('sigma_negative', {'smoothing_sigma': -0.1}, '~smoothing_sigma'),
+    ('timeout_zero', {'vote_timeout': 0}, '~vote_timeout'),
+    ('mode_unknown', {'mode': 'vote'}, '~mode'),
+    ('weight_negative', {'behaviors': {'a': {'weight': -1.0}}}, '~behaviors/a/weight'),
+    ('weight_missing', {'behaviors': {'a': {'veto': True}}}, '~behaviors/a/weight'),
+    ('veto_type', {'behaviors': {'a': {'weight': 1.0, 'veto': 'yes'}}}, '~behaviors/a/veto'),
+    ('unknown_key', {'behaviors': {'a': {'weight': 1.0, 'wieght': 2}}}, '~behaviors/a/wieght'),
+    ('no_behaviors', {'behaviors': None}, '~behaviors'),
+]
+
+
+class TestBadConfig(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        rospy.init_node('test_bad_config')
+
+    def run_arbiter(self, name, params):
+        rospy.delete_param('/%s' % name) if rospy.has_param('/%s' % name) else None
+        for k, v in params.items():
+            if v is not None:
+                rospy.set_param('/%s/%s' % (name, k), v)
+        proc = subprocess.run(['rosrun', 'nodelet', 'nodelet', 'standalone', 'damn_arbiter/Arbiter',
+                               '__name:=%s' % name], capture_output=True, text=True, timeout=30)
+        return proc.returncode, proc.stdout + proc.stderr
+
+    def test_good_config_starts(self):
+        # The same runner with a good file keeps running (until the timeout kills it).
+        rospy.set_param('/good_arbiter', GOOD)
+        proc = subprocess.Popen(['rosrun', 'nodelet', 'nodelet', 'standalone', 'damn_arbiter/Arbiter',
+                                 '__name:=good_arbiter'], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+        from damn_msgs.msg import ArbiterState
+        try:
+            msg = rospy.wait_for_message('damn/turn/state', ArbiterState, timeout=20)
+            self.assertEqual(msg.space, 'turn')
+            self.assertIsNone(proc.poll())
+        finally:
+            proc.terminate()
+            proc.wait(timeout=10)
+
+    def test_each_bad_parameter_fails_by_name(self):
+        for case, override, param in CASES:
+            params = dict(GOOD)
+            params.update(override)
+            rc, out = self.run_arbiter('bad_' + case, params)
+            self.assertNotEqual(rc, 0, '%s: nodelet kept running or exited 0:\n%s' % (case, out))
+            self.assertIn(param + ':', out, '%s: message does not name %s:\n%s' % (case, param, out))
+
+
+if __name__ == '__main__':
+    rostest.rosrun('damn_arbiter', 'bad_config', TestBadConfig)
