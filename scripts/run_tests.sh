@@ -10,7 +10,7 @@ jobs=${1:--j2}
 results="$root/build/test_results"
 rm -rf "$results"
 mkdir -p "$root/test_artifacts"
-source devel/setup.bash
+set +u; source devel/setup.bash; set -u
 set +e
 catkin_make -DPYTHON_EXECUTABLE=/usr/bin/python3 -DCATKIN_WHITELIST_PACKAGES= -DCATKIN_BLACKLIST_PACKAGES= "$jobs" tests || { echo "run_tests: building the tests failed"; echo "0 passed, 1 failed"; exit 1; }
 # One test at a time (-j1): rostests each start their own master and share the CPU.
