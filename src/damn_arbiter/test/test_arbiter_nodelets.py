@@ -111,18 +111,18 @@ class TestArbiterNodelets(unittest.TestCase):
         self.assertAlmostEqual(c.speed, 2.0, delta=0.05)
         self.assertAlmostEqual(t.linear.x, c.speed, delta=0.05)
         self.assertAlmostEqual(t.angular.z, t.linear.x * c.curvature, delta=0.01)
-        # Both behaviors really publish at their own rates: over 1.5 s of states, a's age
-        # stays below its 0.1 s period, b's reaches about its 0.33 s period.
+        # Both behaviors really publish at their own rates (10 Hz and 3 Hz): count the distinct
+        # vote stamps (state stamp - age) each contributed over 1.5 s of states.
         t0 = time.time()
         window = wait_for(lambda: [m for rt, m in self.turn.since(t0)] if time.time() - t0 > 1.5 else None,
                           10, '1.5 s of states')
-        ages = {'a': [], 'b': []}
+        stamps = {'a': set(), 'b': set()}
         for m in window:
-            for n in ages:
-                ages[n].append(behavior(m, n).age)
-        self.assertLess(max(ages['a']), 0.2)
-        self.assertGreater(max(ages['b']), 0.2)
-        self.assertLess(max(ages['b']), TIMEOUT)
+            for n in stamps:
+                if behavior(m, n).active:
+                    stamps[n].add(round(m.header.stamp.to_sec() - behavior(m, n).age, 3))
+        self.assertGreater(len(stamps['a']), 2 * len(stamps['b']), stamps)
+        self.assertGreaterEqual(len(stamps['b']), 3, stamps)
 
     def test_02_set_weights_changes_outcome(self):
         res = self.set_weights(['a', 'b'], [0.2, 0.8], 'manual')
@@ -227,6 +227,19 @@ class TestArbiterNodelets(unittest.TestCase):
         self.assertTrue(all(m.speed == 0.0 for _, m in self.command.since(rt)))
         self.estop.publish(Bool(False))
         wait_for(lambda: (self.command.last().speed > 1.0) or None, 2, 'released')
+
+    def test_08_dynamic_reconfigure_mode_and_sigma(self):
+        import dynamic_reconfigure.client
+        client = dynamic_reconfigure.client.Client('turn_arbiter', timeout=10)
+        client.update_configuration({'mode': 'average', 'smoothing_sigma': 0.0})
+        s = self.fresh_state(lambda m: m.mode == 'average' and self.both_active(m), 5, 'average mode')
+        wa, wb = behavior(s, 'a').weight, behavior(s, 'b').weight  # a_heavy, from test_03
+        self.assertAlmostEqual(s.command, (wa * 0.04 + wb * -0.1) / (wa + wb), delta=1e-5)
+        self.assertEqual(list(s.combined), list(s.smoothed))
+        client.update_configuration({'mode': 'damn', 'smoothing_sigma': 0.01, 'rate': 20.0})
+        s = self.fresh_state(lambda m: m.mode == 'damn' and self.both_active(m), 5, 'damn mode')
+        self.assertAlmostEqual(s.command, expected_command([(wa, gaussian_votes(0.04)), (wb, gaussian_votes(-0.1))]),
+                               delta=1e-5)
 
 
 if __name__ == '__main__':
