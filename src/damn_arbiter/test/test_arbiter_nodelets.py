@@ -105,9 +105,10 @@ class TestArbiterNodelets(unittest.TestCase):
         self.assertTrue(-0.1 < s.command < 0.04)
         self.assertEqual(len(s.combined), 81)
         self.assertEqual(s.mode, 'damn')
-        t = wait_for(lambda: self.twist.last(), 5, 'cmd_vel')
-        c = wait_for(lambda: self.command.last(), 5, 'damn/command')
-        self.assertTrue(c.valid)
+        # At start-up the speed arbiter may not have votes yet: wait for the first valid command.
+        t0 = time.time()
+        c = wait_for(lambda: next((m for _, m in self.command.since(t0) if m.valid), None), 5, 'a valid damn/command')
+        t = wait_for(lambda: next((m for _, m in self.twist.since(t0) if m.linear.x > 0), None), 5, 'cmd_vel moving')
         self.assertAlmostEqual(c.speed, 2.0, delta=0.05)
         self.assertAlmostEqual(t.linear.x, c.speed, delta=0.05)
         self.assertAlmostEqual(t.angular.z, t.linear.x * c.curvature, delta=0.01)
