@@ -36,17 +36,23 @@ void GaussianSmoother::apply(const std::vector<double>& in, std::vector<double>*
   for (std::size_t d = 0; d < space_.dims(); ++d) {
     const AxisKernel& k = kernels_[d];
     if (k.radius == 0) continue;
-    const std::vector<double>& src = *out;
+    const double* src = out->data();
     const int count = space_.axis(d).count;
-    const std::size_t stride = space_.stride(d);
-    for (std::size_t flat = 0; flat < src.size(); ++flat) {
-      const int i = space_.index(flat, d);
-      const int lo = std::max(-k.radius, -i), hi = std::min(k.radius, count - 1 - i);
-      double acc = 0.0;
-      const double* row = src.data() + flat;
-      for (int j = lo; j <= hi; ++j)
-        acc += k.taps[static_cast<std::size_t>(j + k.radius)] * row[static_cast<std::ptrdiff_t>(j) * static_cast<std::ptrdiff_t>(stride)];
-      scratch_[flat] = acc * k.norm[static_cast<std::size_t>(i)];
+    const std::ptrdiff_t stride = static_cast<std::ptrdiff_t>(space_.stride(d));
+    const std::size_t lines = in.size() / (static_cast<std::size_t>(count) * static_cast<std::size_t>(stride));
+    // Walk each line along axis d (base = first option of the line) to avoid index arithmetic per tap.
+    for (std::size_t outer = 0; outer < lines; ++outer) {
+      for (std::ptrdiff_t inner = 0; inner < stride; ++inner) {
+        const std::ptrdiff_t base = static_cast<std::ptrdiff_t>(outer) * count * stride + inner;
+        for (int i = 0; i < count; ++i) {
+          const int lo = std::max(-k.radius, -i), hi = std::min(k.radius, count - 1 - i);
+          const double* centre = src + base + i * stride;
+          const double* taps = k.taps.data() + k.radius;
+          double acc = 0.0;
+          for (int j = lo; j <= hi; ++j) acc += taps[j] * centre[j * stride];
+          scratch_[static_cast<std::size_t>(base + i * stride)] = acc * k.norm[static_cast<std::size_t>(i)];
+        }
+      }
     }
     out->swap(scratch_);
   }
