@@ -29,12 +29,12 @@ class TestBadConfig(unittest.TestCase):
     def setUpClass(cls):
         rospy.init_node('test_bad_config')
 
-    def run_arbiter(self, name, params):
+    def run_arbiter(self, name, params, nodelet='damn_arbiter/Arbiter'):
         rospy.delete_param('/%s' % name) if rospy.has_param('/%s' % name) else None
         for k, v in params.items():
             if v is not None:
                 rospy.set_param('/%s/%s' % (name, k), v)
-        proc = subprocess.run(['rosrun', 'nodelet', 'nodelet', 'standalone', 'damn_arbiter/Arbiter',
+        proc = subprocess.run(['rosrun', 'nodelet', 'nodelet', 'standalone', nodelet,
                                '__name:=%s' % name], capture_output=True, text=True, timeout=30)
         return proc.returncode, proc.stdout + proc.stderr
 
@@ -57,6 +57,13 @@ class TestBadConfig(unittest.TestCase):
             params = dict(GOOD)
             params.update(override)
             rc, out = self.run_arbiter('bad_' + case, params)
+            self.assertNotEqual(rc, 0, '%s: nodelet kept running or exited 0:\n%s' % (case, out))
+            self.assertIn(param + ':', out, '%s: message does not name %s:\n%s' % (case, param, out))
+
+    def test_bad_command_mux_parameters_fail_by_name(self):
+        for case, params, param in [('mux_timeout', {'state_timeout': -1.0}, '~state_timeout'),
+                                    ('mux_rate', {'rate': 'fast'}, '~rate')]:
+            rc, out = self.run_arbiter('bad_' + case, params, 'damn_arbiter/CommandMux')
             self.assertNotEqual(rc, 0, '%s: nodelet kept running or exited 0:\n%s' % (case, out))
             self.assertIn(param + ':', out, '%s: message does not name %s:\n%s' % (case, param, out))
 
