@@ -5,6 +5,8 @@ string mode              # arbitration mode: "damn", "priority" or "average"
 string weight_set        # name of the weight set in force (mode_manager's mode), "" if none
 float32 min              # command value of option 0
 float32 max              # command value of the last option
+float64 smoothing_sigma  # Gaussian sigma in force, space units (so a bag can be re-arbitrated)
+float64 vote_timeout     # s, default vote lifetime in force
 float32[] combined       # normalized weighted sum of the fresh votes
 float32[] smoothed       # combined after Gaussian smoothing (== combined if smoothing is off)
 int32 peak_index         # best option in smoothed (-1 if not valid)

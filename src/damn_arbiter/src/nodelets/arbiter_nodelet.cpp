@@ -100,6 +100,8 @@ class ArbiterNodelet : public nodelet::Nodelet {
     s.weight_set = core_->weightSet();
     s.min = static_cast<float>(p.min);
     s.max = static_cast<float>(p.max);
+    s.smoothing_sigma = p.smoothing_sigma;
+    s.vote_timeout = p.vote_timeout;
     s.combined.assign(r.fusion.combined.begin(), r.fusion.combined.end());
     s.smoothed.assign(r.fusion.smoothed.begin(), r.fusion.smoothed.end());
     s.vetoed.assign(r.fusion.vetoed.begin(), r.fusion.vetoed.end());
