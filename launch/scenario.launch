@@ -1,0 +1,56 @@
+<!-- One headless scenario run: simulator + driver + scenario_runner, which writes the
+     YAML result and ends the launch (goal reached, first collision, or timeout).
+     roslaunch launch/scenario.launch world:=FILE result:=FILE timeout:=S
+     driver:=scripted (default): damn_sim/scripted_driver with curvature:= speed:=
+     driver:=damn: launch/arbiter.launch (config:=$(arg behaviors_config)) publishes damn/command. -->
+<launch>
+  <arg name="world" default="$(find damn_sim)/worlds/open_field.yaml" doc="world YAML file"/>
+  <arg name="result" default="" doc="result YAML path (relative to the current directory); empty = log only"/>
+  <arg name="timeout" default="120" doc="s of sim time before the run ends as a timeout"/>
+  <arg name="stop_on_collision" default="true" doc="end the run on the first collision"/>
+  <arg name="real_time_factor" default="1.0" doc="0 = as fast as possible"/>
+  <arg name="seed" default="-1" doc="sensor noise seed; -1 = the world's seed"/>
+  <arg name="lidar" default="true"/>
+  <arg name="sim_config" default="" doc="optional YAML of sim_node parameters"/>
+  <arg name="commit" default="" doc="commit recorded in the result; empty = git HEAD"/>
+  <arg name="driver" default="scripted" doc="scripted | damn"/>
+  <!-- driver:=scripted -->
+  <arg name="curvature" default="0.0" doc="scripted driver: 1/m, +left"/>
+  <arg name="speed" default="3.0" doc="scripted driver: m/s"/>
+  <!-- driver:=damn (passed to launch/arbiter.launch; behaviors come with a later issue) -->
+  <arg name="behaviors_config" default="" doc="arbiter/behavior config YAML (arbiter.launch arg config)"/>
+  <arg name="manager" default="damn_manager" doc="nodelet manager name (arbiter.launch arg manager)"/>
+  <arg name="mode" default="damn" doc="arbitration mode, for later issues (set as param damn/arbitration_mode)"/>
+  <arg name="output" default="log"/>
+
+  <include file="$(find damn_sim)/launch/sim.launch">
+    <arg name="world" value="$(arg world)"/>
+    <arg name="real_time_factor" value="$(arg real_time_factor)"/>
+    <arg name="seed" value="$(arg seed)"/>
+    <arg name="lidar" value="$(arg lidar)"/>
+    <arg name="config" value="$(arg sim_config)"/>
+    <arg name="output" value="$(arg output)"/>
+    <!-- sim time starts once the scenario_runner listens and a driver publishes -->
+    <arg name="wait_for_odom_subscribers" value="1"/>
+    <arg name="wait_for_command_publishers" value="1"/>
+  </include>
+
+  <node if="$(eval driver == 'scripted')" pkg="damn_sim" type="scripted_driver" name="scripted_driver" output="$(arg output)">
+    <param name="curvature" value="$(arg curvature)"/>
+    <param name="speed" value="$(arg speed)"/>
+  </node>
+  <group if="$(eval driver == 'damn')">
+    <param name="damn/arbitration_mode" value="$(arg mode)"/>
+    <include file="$(dirname)/arbiter.launch">
+      <arg name="config" value="$(arg behaviors_config)"/>
+      <arg name="manager" value="$(arg manager)"/>
+    </include>
+  </group>
+
+  <node pkg="damn_sim" type="scenario_runner" name="scenario_runner" output="screen" required="true">
+    <param name="result" value="$(arg result)"/>
+    <param name="timeout" value="$(arg timeout)"/>
+    <param name="stop_on_collision" value="$(arg stop_on_collision)"/>
+    <param name="commit" value="$(arg commit)"/>
+  </node>
+</launch>

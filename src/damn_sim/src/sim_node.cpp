@@ -1,0 +1,394 @@
+// sim_node: the ROS face of damn_sim::Simulation. Loads params and the world, steps the
+// physics at a fixed rate (paced by ~real_time_factor), publishes /clock, tf, odom,
+// lidar point clouds, collisions, the world (ground truth + markers), and takes
+// damn/command or cmd_vel. All topic names are relative (push the node into a namespace to
+// run several). See README.md for every parameter and topic.
+#include <ros/ros.h>
+#include <ros/callback_queue.h>
+
+#include <damn_msgs/Command.h>
+#include <damn_sim/Collision.h>
+#include <damn_sim/WorldInfo.h>
+#include <geometry_msgs/TransformStamped.h>
+#include <geometry_msgs/Twist.h>
+#include <nav_msgs/Odometry.h>
+#include <rosgraph_msgs/Clock.h>
+#include <sensor_msgs/PointCloud2.h>
+#include <tf2_ros/static_transform_broadcaster.h>
+#include <tf2_ros/transform_broadcaster.h>
+#include <visualization_msgs/MarkerArray.h>
+
+#include <cmath>
+#include <memory>
+#include <stdexcept>
+#include <thread>
+
+#include "damn_sim/lidar.h"
+#include "damn_sim/load_world.h"
+#include "damn_sim/node_params.h"
+#include "damn_sim/ros_conversions.h"
+#include "damn_sim/simulation.h"
+
+namespace damn_sim
+{
+namespace
+{
+template <typename T>
+void param(const ros::NodeHandle& nh, const std::string& name, T& value)
+{
+  nh.param(name, value, value);
+}
+
+// The one place where every parameter is read and validated; throws std::invalid_argument
+// naming the parameter.
+void loadParams(const ros::NodeHandle& pnh, NodeParams& node, VehicleParams& vehicle, LidarParams& lidar)
+{
+  if (!pnh.getParam("world", node.world) || node.world.empty())
+    throw std::invalid_argument(pnh.resolveName("world") + ": required (path of a world YAML file)");
+  param(pnh, "real_time_factor", node.real_time_factor);
+  param(pnh, "physics_rate", node.physics_rate);
+  param(pnh, "odom_rate", node.odom_rate);
+  param(pnh, "clock_rate", node.clock_rate);
+  param(pnh, "seed", node.seed);
+  param(pnh, "map_frame", node.map_frame);
+  param(pnh, "odom_frame", node.odom_frame);
+  param(pnh, "base_frame", node.base_frame);
+  param(pnh, "lidar_frame", node.lidar_frame);
+  param(pnh, "max_sim_time", node.max_sim_time);
+  param(pnh, "wait_for_odom_subscribers", node.wait_for_odom_subscribers);
+  param(pnh, "wait_for_command_publishers", node.wait_for_command_publishers);
+  param(pnh, "start_timeout", node.start_timeout);
+  auto bad = [&](const char* name, const std::string& why) {
+    throw std::invalid_argument(pnh.resolveName(name) + ": " + why);
+  };
+  if (!std::isfinite(node.real_time_factor) || node.real_time_factor < 0)
+    bad("real_time_factor", "must be >= 0 (0 = as fast as possible)");
+  if (!std::isfinite(node.physics_rate) || node.physics_rate < 20 || node.physics_rate > 10000)
+    bad("physics_rate", "must be in [20, 10000] Hz");
+  if (!std::isfinite(node.odom_rate) || node.odom_rate <= 0 || node.odom_rate > node.physics_rate)
+    bad("odom_rate", "must be in (0, physics_rate] Hz");
+  if (!std::isfinite(node.clock_rate) || node.clock_rate <= 0 || node.clock_rate > node.physics_rate)
+    bad("clock_rate", "must be in (0, physics_rate] Hz");
+  if (node.seed < -1)
+    bad("seed", "must be >= 0, or -1 for the world's seed");
+  if (!std::isfinite(node.max_sim_time) || node.max_sim_time < 0)
+    bad("max_sim_time", "must be >= 0 s");
+  if (node.wait_for_odom_subscribers < 0)
+    bad("wait_for_odom_subscribers", "must be >= 0");
+  if (node.wait_for_command_publishers < 0)
+    bad("wait_for_command_publishers", "must be >= 0");
+  if (!std::isfinite(node.start_timeout) || node.start_timeout < 0)
+    bad("start_timeout", "must be >= 0 wall s");
+
+  const ros::NodeHandle v(pnh, "vehicle");
+  param(v, "wheelbase", vehicle.wheelbase);
+  param(v, "track", vehicle.track);
+  param(v, "length", vehicle.length);
+  param(v, "width", vehicle.width);
+  param(v, "height", vehicle.height);
+  param(v, "ground_clearance", vehicle.ground_clearance);
+  param(v, "com_height", vehicle.com_height);
+  param(v, "mass", vehicle.mass);
+  param(v, "wheel_radius", vehicle.wheel_radius);
+  param(v, "suspension_rest_length", vehicle.suspension_rest_length);
+  param(v, "suspension_stiffness", vehicle.suspension_stiffness);
+  param(v, "suspension_compression", vehicle.suspension_compression);
+  param(v, "suspension_relaxation", vehicle.suspension_relaxation);
+  param(v, "max_suspension_travel", vehicle.max_suspension_travel);
+  param(v, "wheel_friction", vehicle.wheel_friction);
+  param(v, "roll_influence", vehicle.roll_influence);
+  param(v, "max_curvature", vehicle.max_curvature);
+  param(v, "max_speed", vehicle.max_speed);
+  param(v, "max_steer_rate", vehicle.max_steer_rate);
+  param(v, "max_accel", vehicle.max_accel);
+  param(v, "max_decel", vehicle.max_decel);
+  param(v, "speed_kp", vehicle.speed_kp);
+  param(v, "speed_ki", vehicle.speed_ki);
+  param(v, "command_timeout", vehicle.command_timeout);
+  try
+  {
+    vehicle.validate();
+  }
+  catch (const std::invalid_argument& e)
+  {
+    throw std::invalid_argument(pnh.resolveName("") + "/" + e.what());
+  }
+
+  const ros::NodeHandle l(pnh, "lidar");
+  param(l, "enabled", lidar.enabled);
+  param(l, "beams", lidar.beams);
+  param(l, "min_elevation", lidar.min_elevation);
+  param(l, "max_elevation", lidar.max_elevation);
+  param(l, "azimuth_samples", lidar.azimuth_samples);
+  param(l, "rate", lidar.rate);
+  param(l, "min_range", lidar.min_range);
+  param(l, "max_range", lidar.max_range);
+  param(l, "noise_stddev", lidar.noise_stddev);
+  param(l, "x", lidar.x);
+  param(l, "y", lidar.y);
+  param(l, "z", lidar.z);
+  param(l, "yaw", lidar.yaw);
+  param(l, "threads", lidar.threads);
+  try
+  {
+    lidar.validate();
+  }
+  catch (const std::invalid_argument& e)
+  {
+    throw std::invalid_argument(pnh.resolveName("") + "/" + e.what());
+  }
+}
+
+class SimNode
+{
+public:
+  SimNode(ros::NodeHandle& nh, ros::NodeHandle& pnh)
+  {
+    loadParams(pnh, p_, vehicle_params_, lidar_params_);
+    const World world = loadWorld(p_.world);
+    seed_ = p_.seed >= 0 ? static_cast<unsigned int>(p_.seed) : world.seed;
+    sim_.reset(new Simulation(world, vehicle_params_, 1.0 / p_.physics_rate));
+    if (lidar_params_.enabled)
+      lidar_.reset(new Lidar(lidar_params_, seed_));
+    lidar_in_base_.setIdentity();
+    lidar_in_base_.setOrigin(btVector3(lidar_params_.x, lidar_params_.y, lidar_params_.z));
+    lidar_in_base_.setRotation(btQuaternion(btVector3(0, 0, 1), lidar_params_.yaw));
+
+    clock_pub_ = nh.advertise<rosgraph_msgs::Clock>("/clock", 10);
+    odom_pub_ = nh.advertise<nav_msgs::Odometry>("odom", 10);
+    cloud_pub_ = nh.advertise<sensor_msgs::PointCloud2>("lidar/points", 2);
+    collision_pub_ = nh.advertise<Collision>("damn_sim/collision", 10, true);
+    world_pub_ = nh.advertise<WorldInfo>("damn_sim/world", 1, true);
+    marker_pub_ = nh.advertise<visualization_msgs::MarkerArray>("damn_sim/markers", 1, true);
+    command_sub_ = nh.subscribe("damn/command", 10, &SimNode::onCommand, this, ros::TransportHints().tcpNoDelay());
+    twist_sub_ = nh.subscribe("cmd_vel", 10, &SimNode::onTwist, this, ros::TransportHints().tcpNoDelay());
+
+    WorldInfo info = toWorldInfo(world, seed_);
+    info.header.frame_id = p_.map_frame;
+    world_pub_.publish(info);
+    marker_pub_.publish(toMarkers(world, p_.map_frame));
+
+    ROS_INFO("damn_sim: world '%s' (%s): %zu obstacles, %zu roads, %zu waypoints; physics %.0f Hz, "
+             "real_time_factor %.2f, lidar %s (%d x %d rays at %.1f Hz), seed %u",
+             world.name.c_str(), world.file.c_str(), world.obstacles.size(), world.roads.size(),
+             world.waypoints.size(), p_.physics_rate, p_.real_time_factor,
+             lidar_ ? "on" : "off", lidar_params_.beams, lidar_params_.azimuth_samples, lidar_params_.rate, seed_);
+  }
+
+  void run()
+  {
+    // Static transforms (latched): map -> odom identity (perfect odometry), base -> lidar.
+    std::vector<geometry_msgs::TransformStamped> statics(2);
+    btTransform identity;
+    identity.setIdentity();
+    statics[0].header.frame_id = p_.map_frame;
+    statics[0].child_frame_id = p_.odom_frame;
+    statics[0].transform = toTransformMsg(identity);
+    statics[1].header.frame_id = p_.base_frame;
+    statics[1].child_frame_id = p_.lidar_frame;
+    statics[1].transform = toTransformMsg(lidar_in_base_);
+    static_broadcaster_.sendTransform(statics);
+
+    const double dt = sim_->dt();
+    const long clock_every = std::max(1L, std::lround(p_.physics_rate / p_.clock_rate));
+    const long odom_every = std::max(1L, std::lround(p_.physics_rate / p_.odom_rate));
+    const long lidar_every = std::max(1L, std::lround(p_.physics_rate / lidar_params_.rate));
+    publishClock(ros::Time(0));
+    waitForParticipants();
+    const ros::WallTime wall_start = ros::WallTime::now();
+    ros::WallTime report_wall = wall_start;
+    double report_sim = 0.0;
+    long step = 0;
+    ros::CallbackQueue* queue = ros::getGlobalCallbackQueue();
+    while (ros::ok())
+    {
+      queue->callAvailable();
+      sim_->step();
+      ++step;
+      const ros::Time now(sim_->time());
+      if (step % clock_every == 0)
+        publishClock(now);
+      for (const CollisionEvent& ev : sim_->newCollisions())
+        publishCollision(ev, now);
+      if (step % odom_every == 0)
+        publishOdom(now);
+      if (lidar_ && step % lidar_every == 0)
+        publishCloud(now);
+      if (p_.max_sim_time > 0 && sim_->time() >= p_.max_sim_time)
+      {
+        ROS_INFO("damn_sim: max_sim_time %.1f s reached", p_.max_sim_time);
+        break;
+      }
+      if (p_.real_time_factor > 0)
+      {
+        const ros::WallTime due = wall_start + ros::WallDuration(sim_->time() / p_.real_time_factor);
+        const ros::WallDuration wait = due - ros::WallTime::now();
+        if (wait > ros::WallDuration(0))
+          wait.sleep();
+      }
+      const ros::WallTime wall = ros::WallTime::now();
+      if ((wall - report_wall).toSec() >= 10.0)
+      {
+        ROS_DEBUG("damn_sim: real-time factor %.2f", (sim_->time() - report_sim) / (wall - report_wall).toSec());
+        report_wall = wall;
+        report_sim = sim_->time();
+      }
+      (void)dt;
+    }
+  }
+
+private:
+  void waitForParticipants()
+  {
+    const ros::WallTime start = ros::WallTime::now();
+    while (ros::ok())
+    {
+      const int subs = static_cast<int>(odom_pub_.getNumSubscribers());
+      const int pubs = static_cast<int>(command_sub_.getNumPublishers() + twist_sub_.getNumPublishers());
+      if (subs >= p_.wait_for_odom_subscribers && pubs >= p_.wait_for_command_publishers)
+        return;
+      if ((ros::WallTime::now() - start).toSec() > p_.start_timeout)
+      {
+        ROS_WARN("damn_sim: starting after start_timeout %.1f s with %d/%d odom subscribers and %d/%d command "
+                 "publishers",
+                 p_.start_timeout, subs, p_.wait_for_odom_subscribers, pubs, p_.wait_for_command_publishers);
+        return;
+      }
+      ros::getGlobalCallbackQueue()->callAvailable();
+      ros::WallDuration(0.01).sleep();
+    }
+  }
+
+  void onCommand(const ros::MessageEvent<damn_msgs::Command const>& event)
+  {
+    const damn_msgs::Command& msg = *event.getMessage();
+    if (!msg.valid)
+    {
+      sim_->brake();
+      return;
+    }
+    apply(msg.curvature, msg.speed, "damn/command", event.getPublisherName());
+  }
+
+  void onTwist(const ros::MessageEvent<geometry_msgs::Twist const>& event)
+  {
+    const geometry_msgs::Twist& msg = *event.getMessage();
+    const double v = msg.linear.x;
+    double curvature = sim_->state().cmd_curvature;  // hold the curvature when (nearly) stopped
+    if (std::abs(v) > 1e-3)
+      curvature = msg.angular.z / v;
+    apply(curvature, v, "cmd_vel", event.getPublisherName());
+  }
+
+  void apply(double curvature, double speed, const char* topic, const std::string& publisher)
+  {
+    const std::string reason = sim_->setCommand(curvature, speed);
+    if (!reason.empty())
+      ROS_WARN_THROTTLE(1.0, "damn_sim: %s from %s rejected: %s", topic, publisher.c_str(), reason.c_str());
+    else if (speed < 0)
+      ROS_WARN_THROTTLE(1.0, "damn_sim: %s from %s: negative speed %.2f m/s clamped to 0 (no reverse)", topic,
+                        publisher.c_str(), speed);
+  }
+
+  void publishClock(const ros::Time& t)
+  {
+    rosgraph_msgs::Clock c;
+    c.clock = t;
+    clock_pub_.publish(c);
+  }
+
+  void publishOdom(const ros::Time& t)
+  {
+    const VehicleState s = sim_->state();
+    geometry_msgs::TransformStamped tf;
+    tf.header.stamp = t;
+    tf.header.frame_id = p_.odom_frame;
+    tf.child_frame_id = p_.base_frame;
+    tf.transform = toTransformMsg(s.pose);
+    broadcaster_.sendTransform(tf);
+
+    nav_msgs::Odometry odom;
+    odom.header = tf.header;
+    odom.child_frame_id = p_.base_frame;
+    odom.pose.pose.position.x = tf.transform.translation.x;
+    odom.pose.pose.position.y = tf.transform.translation.y;
+    odom.pose.pose.position.z = tf.transform.translation.z;
+    odom.pose.pose.orientation = tf.transform.rotation;
+    odom.twist.twist.linear.x = s.linear_velocity.x();
+    odom.twist.twist.linear.y = s.linear_velocity.y();
+    odom.twist.twist.linear.z = s.linear_velocity.z();
+    odom.twist.twist.angular.x = s.angular_velocity.x();
+    odom.twist.twist.angular.y = s.angular_velocity.y();
+    odom.twist.twist.angular.z = s.angular_velocity.z();
+    for (int i = 0; i < 6; ++i)  // ground truth: tiny diagonal covariance
+    {
+      odom.pose.covariance[i * 7] = 1e-6;
+      odom.twist.covariance[i * 7] = 1e-6;
+    }
+    odom_pub_.publish(odom);
+  }
+
+  void publishCloud(const ros::Time& t)
+  {
+    if (cloud_pub_.getNumSubscribers() == 0)
+    {
+      lidar_->skip();  // nobody listens: no ray casting, but the noise sequence stays aligned
+      return;
+    }
+    const btTransform sensor = sim_->state().pose * lidar_in_base_;
+    lidar_->sweep(sim_->collisionWorld(), sensor, kGroundGroup | kObstacleGroup, points_);
+    sensor_msgs::PointCloud2 cloud;
+    cloud.header.stamp = t;
+    cloud.header.frame_id = p_.lidar_frame;
+    toPointCloud2(points_, cloud);
+    cloud_pub_.publish(cloud);
+  }
+
+  void publishCollision(const CollisionEvent& ev, const ros::Time& t)
+  {
+    Collision msg;
+    msg.header.stamp = t;
+    msg.header.frame_id = p_.map_frame;
+    msg.object = ev.object;
+    msg.point.x = ev.point.x();
+    msg.point.y = ev.point.y();
+    msg.point.z = ev.point.z();
+    msg.speed = ev.speed;
+    msg.count = static_cast<uint32_t>(sim_->collisionCount());
+    collision_pub_.publish(msg);
+    ROS_WARN("damn_sim: collision #%u with '%s' at (%.2f, %.2f), %.2f m/s, t = %.2f s", msg.count,
+             ev.object.c_str(), ev.point.x(), ev.point.y(), ev.speed, ev.time);
+  }
+
+  NodeParams p_;
+  VehicleParams vehicle_params_;
+  LidarParams lidar_params_;
+  unsigned int seed_ = 0;
+  std::unique_ptr<Simulation> sim_;
+  std::unique_ptr<Lidar> lidar_;
+  btTransform lidar_in_base_;
+  std::vector<LidarPoint> points_;
+  ros::Publisher clock_pub_, odom_pub_, cloud_pub_, collision_pub_, world_pub_, marker_pub_;
+  ros::Subscriber command_sub_, twist_sub_;
+  tf2_ros::TransformBroadcaster broadcaster_;
+  tf2_ros::StaticTransformBroadcaster static_broadcaster_;
+};
+}  // namespace
+}  // namespace damn_sim
+
+int main(int argc, char** argv)
+{
+  ros::init(argc, argv, "damn_sim");
+  ros::NodeHandle nh, pnh("~");
+  try
+  {
+    damn_sim::SimNode node(nh, pnh);
+    node.run();
+  }
+  catch (const std::exception& e)
+  {
+    ROS_FATAL("damn_sim: %s", e.what());
+    return 1;
+  }
+  return 0;
+}
