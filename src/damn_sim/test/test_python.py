@@ -8,6 +8,7 @@ sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), '..'
 
 from damn_sim import geometry  # noqa: E402
 from damn_sim.scenario import ScenarioTracker  # noqa: E402
+from damn_sim import worldgen  # noqa: E402
 
 
 class GeometryTest(unittest.TestCase):
@@ -73,6 +74,51 @@ class TrackerTest(unittest.TestCase):
         for i, k in enumerate([0.0, 0.1, 0.0, 0.1, 0.1]):
             t.on_command(i * 0.5, k)
         self.assertAlmostEqual(t.mean_abs_curvature_rate(), 0.3 / 2.0)
+
+
+class WorldgenTest(unittest.TestCase):
+    def test_reproducible_from_the_seed(self):
+        a, _ = worldgen.generate(5, 0.06, 100, 60)
+        b, _ = worldgen.generate(5, 0.06, 100, 60)
+        c, _ = worldgen.generate(6, 0.06, 100, 60)
+        self.assertEqual(a, b)
+        self.assertNotEqual(a['obstacles'], c['obstacles'])
+        self.assertEqual(a['seed'], 5)
+
+    def test_density_start_clear_and_goal_reachable(self):
+        w, _ = worldgen.generate(2, 0.08, 100, 60)
+        area = 0.0
+        for o in w['obstacles']:
+            if o['type'] == 'cylinder':
+                area += math.pi * o['radius'] ** 2
+                x, y = o['position']
+            else:
+                area += o['size'][0] * o['size'][1]
+                x, y = o['pose'][:2]
+            self.assertGreater(math.hypot(x - w['start']['x'], y - w['start']['y']), 8.0)
+        self.assertGreaterEqual(area, 0.08 * 6000)
+        self.assertLess(area, 0.08 * 6000 + 20)
+        obs = [dict(type='cylinder', x=o['position'][0], y=o['position'][1], radius=o['radius'])
+               if o['type'] == 'cylinder' else
+               dict(type='box', x=o['pose'][0], y=o['pose'][1], yaw=o['pose'][2], size_x=o['size'][0],
+                    size_y=o['size'][1]) for o in w['obstacles']]
+        start, goal = (w['start']['x'], w['start']['y']), (w['goal']['x'], w['goal']['y'])
+        self.assertTrue(worldgen.reachable(100, 60, obs, start, goal, 1.5))
+
+    def test_search_sees_a_blocking_wall_and_a_narrow_gap(self):
+        wall = [{'type': 'box', 'x': 0, 'y': 0, 'yaw': 0, 'size_x': 1, 'size_y': 60}]
+        self.assertFalse(worldgen.reachable(100, 60, wall, (-40, 0), (40, 0), 1.5))
+        # Two walls leaving a 2.5 m gap: passable for a point, not for a 2 m vehicle + margin.
+        gap = [{'type': 'box', 'x': 0, 'y': 16.25, 'yaw': 0, 'size_x': 1, 'size_y': 30},
+               {'type': 'box', 'x': 0, 'y': -16.25, 'yaw': 0, 'size_x': 1, 'size_y': 30}]
+        self.assertTrue(worldgen.reachable(100, 60, gap, (-40, 0), (40, 0), 0.5))
+        self.assertFalse(worldgen.reachable(100, 60, gap, (-40, 0), (40, 0), 1.5))
+
+    def test_bad_arguments(self):
+        with self.assertRaises(ValueError):
+            worldgen.generate(1, 0.9, 100, 60)
+        with self.assertRaises(ValueError):
+            worldgen.generate(1, 0.05, 10, 10)
 
 
 if __name__ == '__main__':
