@@ -2,7 +2,8 @@
      YAML result and ends the launch (goal reached, first collision, or timeout).
      roslaunch launch/scenario.launch world:=FILE result:=FILE timeout:=S
      driver:=scripted (default): damn_sim/scripted_driver with curvature:= speed:=
-     driver:=damn: launch/arbiter.launch (config:=$(arg behaviors_config)) publishes damn/command. -->
+     driver:=damn: launch/arbiter.launch (config:=$(arg behaviors_config), mode:=) and
+     launch/behaviors.launch (weights:=) publish damn/command. -->
 <launch>
   <arg name="world" default="$(find damn_sim)/worlds/open_field.yaml" doc="world YAML file"/>
   <arg name="result" default="" doc="result YAML path (relative to the current directory); empty = log only"/>
@@ -17,10 +18,12 @@
   <!-- driver:=scripted -->
   <arg name="curvature" default="0.0" doc="scripted driver: 1/m, +left"/>
   <arg name="speed" default="3.0" doc="scripted driver: m/s"/>
-  <!-- driver:=damn (passed to launch/arbiter.launch; behaviors come with a later issue) -->
+  <!-- driver:=damn -->
   <arg name="behaviors_config" default="" doc="arbiter/behavior config YAML (arbiter.launch arg config)"/>
   <arg name="manager" default="damn_manager" doc="nodelet manager name (arbiter.launch arg manager)"/>
-  <arg name="mode" default="damn" doc="arbitration mode, for later issues (set as param damn/arbitration_mode)"/>
+  <arg name="mode" default="damn" doc="arbitration mode of both arbiters: damn, priority, average"/>
+  <arg name="weights" default="" doc="mode_manager weight set to apply at start ('' = the config's weights)"/>
+  <arg name="behaviors" default="true" doc="driver:=damn: start the behaviors of launch/behaviors.launch"/>
   <arg name="output" default="log"/>
 
   <include file="$(find damn_sim)/launch/sim.launch">
@@ -40,10 +43,14 @@
     <param name="speed" value="$(arg speed)"/>
   </node>
   <group if="$(eval driver == 'damn')">
-    <param name="damn/arbitration_mode" value="$(arg mode)"/>
     <include file="$(dirname)/arbiter.launch">
       <arg name="config" value="$(arg behaviors_config)"/>
       <arg name="manager" value="$(arg manager)"/>
+      <arg name="mode" value="$(arg mode)"/>
+    </include>
+    <include if="$(arg behaviors)" file="$(dirname)/behaviors.launch">
+      <arg name="manager" value="$(arg manager)"/>
+      <arg name="weights" value="$(arg weights)"/>
     </include>
   </group>
 

@@ -10,6 +10,16 @@
 
 namespace damn_arbiter {
 
+// Typed reads of one optional parameter: leave *out alone if it is not set, throw
+// std::runtime_error("~<name>: must be ...") if it has the wrong type (a YAML int is
+// accepted for a double) or is not finite. Shared by every DAMN nodelet.
+void readParam(const ros::NodeHandle& nh, const std::string& name, double* out);
+void readParam(const ros::NodeHandle& nh, const std::string& name, int* out);
+void readParam(const ros::NodeHandle& nh, const std::string& name, bool* out);
+void readParam(const ros::NodeHandle& nh, const std::string& name, std::string* out);
+// Throws std::runtime_error("~<name>: <why>").
+[[noreturn]] void failParam(const std::string& name, const std::string& why);
+
 // ~space, ~min, ~max, ~count, ~rate, ~smoothing_sigma, ~vote_timeout, ~mode,
 // ~fallback_command, ~cycle_on_vote, ~behaviors/<name>/{weight, veto, safety}.
 ArbiterParams loadArbiterParams(const ros::NodeHandle& pnh);

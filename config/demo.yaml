@@ -1,0 +1,49 @@
+# The closed-loop demo (launch/demo.launch): safety behaviors (obstacle avoidance, limit
+# turn) and goal seeking on the turn and speed arbiters. Weights as in the paper (sec. 2.3:
+# obstacle avoidance 0.75, goal seeking 0.25); mode_manager's weight sets switch to 0.9/0.1.
+# Every parameter is documented in the damn_arbiter and damn_behaviors READMEs.
+turn_arbiter:
+  space: turn
+  min: -0.2
+  max: 0.2
+  count: 81
+  rate: 10.0
+  smoothing_sigma: 0.01
+  vote_timeout: 1.0
+  behaviors:
+    obstacle_avoidance: {weight: 0.75, veto: true, safety: true}
+    limit_turn:         {weight: 0.1, veto: true, safety: true}
+    goal_seeking:       {weight: 0.25}
+    teleoperation:      {weight: 0.25}
+speed_arbiter:
+  space: speed
+  min: 0.0
+  max: 5.0
+  count: 51
+  rate: 10.0
+  smoothing_sigma: 0.1
+  vote_timeout: 1.0
+  behaviors:
+    obstacle_avoidance: {weight: 0.75, veto: true, safety: true}
+    limit_turn:         {weight: 0.1, veto: true, safety: true}
+    goal_seeking:       {weight: 0.25}
+    teleoperation:      {weight: 0.25}
+command_mux:
+  state_timeout: 0.5
+obstacle_avoidance:
+  rate: 10.0
+  horizon: 20.0          # m of arc evaluated
+  margin: 0.3            # m clearance around the footprint
+  decel: 2.0             # m/s^2 assumed for the stopping distance
+  memory: {max_age: 30.0, radius: 40.0}
+limit_turn:
+  rate: 10.0
+  max_lateral_accel: 2.0
+goal_seeking:
+  rate: 5.0
+  cruise_speed: 3.0
+  arrival_radius: 3.0
+mode_manager:
+  modes:
+    oa75: {turn: {obstacle_avoidance: 0.75, goal_seeking: 0.25}, speed: {obstacle_avoidance: 0.75, goal_seeking: 0.25}}
+    oa90: {turn: {obstacle_avoidance: 0.9, goal_seeking: 0.1}, speed: {obstacle_avoidance: 0.9, goal_seeking: 0.1}}

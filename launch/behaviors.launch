@@ -1,0 +1,21 @@
+<launch>
+  <!-- The behaviors of the closed-loop launch files, as nodelets in the arbiters' manager.
+       Their parameters come from the config that arbiter.launch loads (sections
+       obstacle_avoidance, limit_turn, goal_seeking, mode_manager). -->
+  <arg name="manager" default="damn_manager" doc="nodelet manager to load into"/>
+  <arg name="points" default="lidar/points" doc="PointCloud2 topic for obstacle avoidance"/>
+  <arg name="goal_seeking" default="true" doc="start goal seeking (and world_goals, goals from the world file)"/>
+  <arg name="weights" default="" doc="mode_manager weight set applied at start ('' = the config's weights)"/>
+
+  <node pkg="nodelet" type="nodelet" name="obstacle_avoidance" args="load damn_behaviors/ObstacleAvoidance $(arg manager)" required="true">
+    <remap from="points" to="$(arg points)"/>
+  </node>
+  <node pkg="nodelet" type="nodelet" name="limit_turn" args="load damn_behaviors/LimitTurn $(arg manager)" required="true"/>
+  <group if="$(arg goal_seeking)">
+    <node pkg="nodelet" type="nodelet" name="goal_seeking" args="load damn_behaviors/GoalSeeking $(arg manager)" required="true"/>
+    <node pkg="damn_sim" type="world_goals" name="world_goals"/>
+  </group>
+  <node pkg="damn_arbiter" type="mode_manager" name="mode_manager">
+    <param name="initial_mode" value="$(arg weights)"/>
+  </node>
+</launch>

@@ -1,0 +1,59 @@
+cmake_minimum_required(VERSION 3.10)
+project(damn_behaviors)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+add_compile_options(-Wall -Wextra)
+
+find_package(catkin REQUIRED COMPONENTS
+  damn_arbiter damn_msgs diagnostic_updater geometry_msgs nav_msgs nodelet pcl_conversions pluginlib roscpp
+  sensor_msgs std_msgs tf2 tf2_ros tf2_geometry_msgs)
+find_package(PCL REQUIRED COMPONENTS common filters sample_consensus segmentation)
+
+catkin_python_setup()
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES damn_behaviors_core damn_behaviors_nodelets
+  CATKIN_DEPENDS damn_arbiter damn_msgs diagnostic_updater geometry_msgs nav_msgs nodelet roscpp sensor_msgs
+                 std_msgs tf2 tf2_ros
+)
+
+# Behavior algorithms: plain C++, no ROS types.
+add_library(damn_behaviors_core
+  src/core/arc_evaluator.cpp
+  src/core/clearance_grid.cpp
+  src/core/goal_seeking.cpp
+  src/core/ground_filter.cpp
+  src/core/limit_turn.cpp
+  src/core/obstacle_memory.cpp
+  src/core/obstacle_votes.cpp
+)
+target_include_directories(damn_behaviors_core PUBLIC include)
+set_target_properties(damn_behaviors_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+add_library(damn_behaviors_nodelets
+  src/nodelets/behavior.cpp
+  src/nodelets/vehicle_state.cpp
+  src/nodelets/obstacle_avoidance_nodelet.cpp
+  src/nodelets/limit_turn_nodelet.cpp
+  src/nodelets/goal_seeking_nodelet.cpp
+)
+target_include_directories(damn_behaviors_nodelets PUBLIC include ${catkin_INCLUDE_DIRS} ${PCL_INCLUDE_DIRS})
+target_link_libraries(damn_behaviors_nodelets damn_behaviors_core ${catkin_LIBRARIES} ${PCL_LIBRARIES})
+add_dependencies(damn_behaviors_nodelets ${catkin_EXPORTED_TARGETS})
+
+catkin_install_python(PROGRAMS scripts/teleoperation DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(TARGETS damn_behaviors_core damn_behaviors_nodelets
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  find_package(rostest REQUIRED)
+  catkin_add_gtest(test_behaviors_core
+    test/test_arc_evaluator.cpp test/test_votes.cpp test/test_goal_seeking.cpp test/test_obstacle_memory.cpp test/test_ground_filter.cpp)
+  target_link_libraries(test_behaviors_core damn_behaviors_core gtest_main)
+endif()

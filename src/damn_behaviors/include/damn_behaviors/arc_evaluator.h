@@ -1,0 +1,46 @@
+#pragma once
+// Arc evaluation (paper, Figure 4): for each candidate curvature, how far the vehicle's
+// footprint can drive along the arc before it comes within `margin` of an obstacle point.
+#include <string>
+#include <vector>
+
+#include "damn_behaviors/clearance_grid.h"
+
+namespace damn_behaviors {
+
+struct ArcEvaluatorParams {
+  double half_width = 1.0;     // m, half the vehicle width
+  double front = 3.75;         // m, base_link to the front bumper
+  double rear = 0.75;          // m, base_link to the rear bumper
+  double margin = 0.3;         // m, extra clearance required around the footprint
+  double horizon = 20.0;       // m of arc length evaluated (at most a quarter turn)
+  double step = 0.25;          // m between footprint samples along an arc
+  double resolution = 0.1;     // m, clearance grid cells
+  double max_curvature = 0.2;  // 1/m, sizes the grid window (arcs up to this curvature)
+
+  // "" if usable, else "<field>: <reason>".
+  std::string check() const;
+};
+
+class ArcEvaluator {
+ public:
+  explicit ArcEvaluator(const ArcEvaluatorParams& params);
+
+  // Obstacle points in base_link (x forward, y left), m. Replaces the previous set.
+  void setObstacles(const std::vector<Point2>& points);
+  // Free arc length (m, 0 .. horizon) along curvature k from the current obstacles.
+  double freeDistance(double k) const;
+  void freeDistances(const std::vector<double>& curvatures, std::vector<double>* out) const;
+  const ArcEvaluatorParams& params() const { return p_; }
+  // The footprint is covered by circles along the body axis: their centres (x) and radius.
+  const std::vector<double>& circleOffsets() const { return circles_; }
+  double circleRadius() const { return radius_; }
+
+ private:
+  ArcEvaluatorParams p_;
+  std::vector<double> circles_;
+  double radius_ = 0.0;
+  ClearanceGrid grid_;
+};
+
+}  // namespace damn_behaviors

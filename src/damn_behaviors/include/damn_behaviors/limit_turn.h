@@ -1,0 +1,29 @@
+#pragma once
+// LimitTurn (paper, sec. 2.2): votes against commands that violate the vehicle's dynamic
+// constraints at its current state. It never votes for anything (0 = no opinion).
+//   turn option k:  lateral acceleration |k| v^2 > max_lateral_accel        -> -1
+//                   ... within the last `soft_band` fraction of the limit    -> ramps 0 .. -1
+//                   |k - k_now| > max_curvature_rate * reaction_time         -> ramps 0 .. -0.5
+//                   (soft: the steering gets there, only later)
+//   speed option v: |k_now| v^2 > max_lateral_accel (same ramp), v > max_speed -> -1
+#include <string>
+#include <vector>
+
+namespace damn_behaviors {
+
+struct LimitTurnParams {
+  double max_lateral_accel = 2.0;   // m/s^2
+  double max_curvature_rate = 0.1;  // 1/m per s, how fast the steering changes curvature
+  double reaction_time = 0.5;       // s, curvature change that should be reachable within this
+  double soft_band = 0.2;           // fraction of a limit over which votes ramp to the limit's vote
+  double max_speed = 5.0;           // m/s
+
+  std::string check() const;
+};
+
+void limitTurnVotes(const LimitTurnParams& p, const std::vector<double>& curvatures, double speed,
+                    double curvature_now, std::vector<float>* votes);
+void limitSpeedVotes(const LimitTurnParams& p, const std::vector<double>& speeds, double curvature_now,
+                     std::vector<float>* votes);
+
+}  // namespace damn_behaviors

@@ -1,0 +1,30 @@
+#pragma once
+// How ObstacleAvoidance turns free arc lengths into votes.
+//
+// Turn, per arc with free distance d (m), at speed v (m/s):
+//   stop = v^2 / (2 decel) + min_distance
+//   vote = -1                                   if d <= stop   (a collision inside the stopping distance)
+//        = -1 + 2 (d - stop) / (horizon - stop) otherwise      (rising to +1 for an arc clear to the horizon)
+// Speed, for the free distance d_c of the arc being driven:
+//   v_safe = sqrt(2 decel max(0, d_c - min_distance))
+//   vote(v) = +1 for v <= 0.5 v_safe, falling linearly to -1 at v_safe, -1 above.
+#include <string>
+#include <vector>
+
+namespace damn_behaviors {
+
+struct ObstacleVoteParams {
+  double decel = 2.0;         // m/s^2, braking deceleration assumed for the stopping distance
+  double min_distance = 1.0;  // m, free distance that counts as a collision even when stopped
+  double horizon = 20.0;      // m, free distance that earns +1 (the arc evaluator's horizon)
+
+  std::string check() const;
+};
+
+float turnVote(const ObstacleVoteParams& p, double free_distance, double speed);
+void turnVotes(const ObstacleVoteParams& p, const std::vector<double>& free_distances, double speed,
+               std::vector<float>* votes);
+double safeSpeed(const ObstacleVoteParams& p, double free_distance);
+void speedVotes(const std::vector<double>& speeds, double safe_speed, std::vector<float>* votes);
+
+}  // namespace damn_behaviors

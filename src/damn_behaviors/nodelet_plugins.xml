@@ -1,0 +1,11 @@
+<library path="lib/libdamn_behaviors_nodelets">
+  <class name="damn_behaviors/ObstacleAvoidance" type="damn_behaviors::ObstacleAvoidanceNodelet" base_class_type="nodelet::Nodelet">
+    <description>Votes on turn and speed from the free distance along each arc (point clouds, obstacle memory).</description>
+  </class>
+  <class name="damn_behaviors/LimitTurn" type="damn_behaviors::LimitTurnNodelet" base_class_type="nodelet::Nodelet">
+    <description>Votes against turns and speeds that violate the vehicle's dynamic constraints.</description>
+  </class>
+  <class name="damn_behaviors/GoalSeeking" type="damn_behaviors::GoalSeekingNodelet" base_class_type="nodelet::Nodelet">
+    <description>Pure pursuit towards goal points in the map frame, as Gaussian turn votes and slowing speed votes.</description>
+  </class>
+</library>

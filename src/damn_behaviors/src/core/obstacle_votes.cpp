@@ -1,0 +1,45 @@
+#include "damn_behaviors/obstacle_votes.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace damn_behaviors {
+
+std::string ObstacleVoteParams::check() const {
+  if (!(decel > 0)) return "decel: must be > 0 m/s^2";
+  if (!(min_distance >= 0)) return "min_distance: must be >= 0 m";
+  if (!(horizon > min_distance)) return "horizon: must be > min_distance";
+  return "";
+}
+
+float turnVote(const ObstacleVoteParams& p, double d, double speed) {
+  const double v = std::isfinite(speed) ? std::abs(speed) : 0.0;
+  const double stop = std::min(p.horizon - 1e-3, v * v / (2.0 * p.decel) + p.min_distance);
+  if (!(d > stop)) return -1.0f;
+  const double t = std::min(1.0, (d - stop) / (p.horizon - stop));
+  return static_cast<float>(-1.0 + 2.0 * t);
+}
+
+void turnVotes(const ObstacleVoteParams& p, const std::vector<double>& free, double speed, std::vector<float>* votes) {
+  votes->resize(free.size());
+  for (std::size_t i = 0; i < free.size(); ++i) (*votes)[i] = turnVote(p, free[i], speed);
+}
+
+double safeSpeed(const ObstacleVoteParams& p, double d) {
+  return std::sqrt(2.0 * p.decel * std::max(0.0, d - p.min_distance));
+}
+
+void speedVotes(const std::vector<double>& speeds, double safe, std::vector<float>* votes) {
+  votes->resize(speeds.size());
+  for (std::size_t i = 0; i < speeds.size(); ++i) {
+    const double v = speeds[i];
+    double vote;
+    if (safe <= 0.0) vote = v <= 0.0 ? 1.0 : -1.0;
+    else if (v <= 0.5 * safe) vote = 1.0;
+    else if (v >= safe) vote = -1.0;
+    else vote = 1.0 - 2.0 * (v - 0.5 * safe) / (0.5 * safe);
+    (*votes)[i] = static_cast<float>(vote);
+  }
+}
+
+}  // namespace damn_behaviors

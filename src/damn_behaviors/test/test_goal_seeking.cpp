@@ -1,0 +1,34 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "damn_behaviors/goal_seeking.h"
+
+using namespace damn_behaviors;
+
+TEST(PurePursuit, ArcThroughGoal) {
+  // Goal at (10, 10): the circle through the origin tangent to x and through the goal has r = 10.
+  EXPECT_NEAR(purePursuitCurvature(10, 10, 1.0), 0.1, 1e-12);
+  EXPECT_NEAR(purePursuitCurvature(10, -10, 1.0), -0.1, 1e-12);
+  EXPECT_DOUBLE_EQ(purePursuitCurvature(10, 0, 1.0), 0.0);
+  EXPECT_DOUBLE_EQ(purePursuitCurvature(1, 1, 0.2), 0.2);    // clamped
+  EXPECT_DOUBLE_EQ(purePursuitCurvature(-5, 1, 0.2), 0.2);   // behind, to the left
+  EXPECT_DOUBLE_EQ(purePursuitCurvature(-5, -1, 0.2), -0.2); // behind, to the right
+}
+
+TEST(GoalTracker, AdvancesAndMeasuresRemaining) {
+  GoalTracker t;
+  t.setGoals({{10, 0, 0}, {10, 10, 0}, {20, 10, 0}});
+  EXPECT_NEAR(t.remaining({0, 0, 0}), 30.0, 1e-12);
+  EXPECT_FALSE(t.update({5, 0, 0}, 2.0));
+  EXPECT_TRUE(t.update({9, 0.5, 0}, 2.0));
+  EXPECT_EQ(t.index(), 1u);
+  EXPECT_NEAR(t.remaining({10, 0, 0}), 20.0, 1e-12);
+  t.update({10, 10, 0}, 2.0);
+  t.update({19.5, 10, 0}, 2.0);
+  EXPECT_FALSE(t.hasGoal());
+  EXPECT_DOUBLE_EQ(t.remaining({0, 0, 0}), 0.0);
+  t.append({30, 10, 0});
+  EXPECT_TRUE(t.hasGoal());
+  EXPECT_DOUBLE_EQ(t.current().x, 30.0);
+}

@@ -1,0 +1,59 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "damn_behaviors/ground_filter.h"
+
+using namespace damn_behaviors;
+
+namespace {
+// A hill rising 1 m per 10 m, sampled every 0.2 m, with a 1 m tall post at x = 15.
+std::vector<Point3> hillWithPost() {
+  std::vector<Point3> pts;
+  for (float x = 0; x < 30; x += 0.2f)
+    for (float y = -3; y <= 3; y += 0.2f) pts.push_back({x, y, 0.1f * x});
+  for (float z = 1.5f; z <= 2.5f; z += 0.1f) pts.push_back({15.0f, 0.0f, z});
+  return pts;
+}
+const double kFlat[4] = {0, 0, 1, 0};
+}  // namespace
+
+TEST(GroundFilter, BandSeesTheHillAsObstacle) {
+  GroundFilterParams p;
+  p.model = "band";
+  std::vector<Point3> out;
+  obstaclePoints(p, hillWithPost(), kFlat, &out);
+  EXPECT_GT(out.size(), 100u);  // the hill between 3 and 25 m high enough
+}
+
+TEST(GroundFilter, LocalKeepsOnlyThePost) {
+  GroundFilterParams p;  // local, 1 m cells, 0.3 .. 2.5 m
+  std::vector<Point3> out;
+  obstaclePoints(p, hillWithPost(), kFlat, &out);
+  ASSERT_FALSE(out.empty());
+  for (const Point3& q : out) {
+    EXPECT_NEAR(q.x, 15.0f, 1e-4);
+    EXPECT_NEAR(q.y, 0.0f, 1e-4);
+  }
+}
+
+TEST(GroundFilter, PlaneModelUsesThePlane) {
+  GroundFilterParams p;
+  p.model = "plane";
+  // The hill's own plane: z = 0.1 x  ->  -0.1 x + z = 0, normalised.
+  const double n = std::sqrt(1.01);
+  const double plane[4] = {-0.1 / n, 0, 1 / n, 0};
+  std::vector<Point3> out;
+  obstaclePoints(p, hillWithPost(), plane, &out);
+  ASSERT_FALSE(out.empty());
+  for (const Point3& q : out) EXPECT_NEAR(q.x, 15.0f, 1e-4);
+}
+
+TEST(GroundFilter, CheckNamesParameter) {
+  GroundFilterParams p;
+  p.model = "ransac";
+  EXPECT_EQ(p.check().rfind("ground:", 0), 0u);
+  p = GroundFilterParams{};
+  p.max_height = 0.1;
+  EXPECT_EQ(p.check().rfind("max_height:", 0), 0u);
+}
