@@ -80,3 +80,12 @@ if(CATKIN_ENABLE_TESTING)
   add_dependencies(bench_latency ${catkin_EXPORTED_TARGETS})
   add_dependencies(tests bench_latency)
 endif()
+
+# ---- replay_bag (issue 6, damn_rviz bag tools): re-arbitrates a recorded bag with the core library.
+find_package(rosbag REQUIRED)
+add_executable(replay_bag tools/replay_bag.cpp)
+target_include_directories(replay_bag PRIVATE include ${catkin_INCLUDE_DIRS} ${rosbag_INCLUDE_DIRS})
+target_link_libraries(replay_bag damn_arbiter_core ${rosbag_LIBRARIES} ${catkin_LIBRARIES})
+add_dependencies(replay_bag ${catkin_EXPORTED_TARGETS})
+install(TARGETS replay_bag RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+# ---- end replay_bag

@@ -1,0 +1,48 @@
+cmake_minimum_required(VERSION 3.10)
+project(damn_rviz)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+add_compile_options(-Wall -Wextra)
+
+find_package(catkin REQUIRED COMPONENTS damn_msgs pluginlib roscpp rviz)
+find_package(Qt5 REQUIRED COMPONENTS Core Widgets)
+set(CMAKE_AUTOMOC ON)
+add_definitions(-DQT_NO_KEYWORDS)
+
+catkin_package(CATKIN_DEPENDS damn_msgs roscpp rviz)
+
+include_directories(include)
+include_directories(SYSTEM ${catkin_INCLUDE_DIRS})
+
+# Geometry and colours without OGRE (unit-tested).
+add_library(damn_rviz_geometry STATIC src/histogram_geometry.cpp src/palette.cpp)
+set_target_properties(damn_rviz_geometry PROPERTIES POSITION_INDEPENDENT_CODE ON)
+add_dependencies(damn_rviz_geometry ${catkin_EXPORTED_TARGETS})
+
+# The rviz plugin library (plugin_description.xml).
+add_library(damn_rviz
+  include/damn_rviz/vote_histogram_display.h
+  src/vote_histogram_display.cpp
+  src/vote_histogram_visual.cpp
+)
+target_link_libraries(damn_rviz damn_rviz_geometry ${catkin_LIBRARIES} Qt5::Widgets)
+add_dependencies(damn_rviz ${catkin_EXPORTED_TARGETS})
+
+catkin_install_python(PROGRAMS scripts/plot_bag
+  DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+
+install(TARGETS damn_rviz
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
+install(FILES plugin_description.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(DIRECTORY rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  find_package(rostest REQUIRED)
+  catkin_add_gtest(test_geometry test/test_geometry.cpp)
+  target_link_libraries(test_geometry damn_rviz_geometry gtest_main)
+  add_rostest(test/rviz_screenshot.test)
+  add_rostest(test/bag_tools.test)
+endif()

@@ -1,0 +1,56 @@
+"""Test fixture: records a short bag of the DAMN topics from the workspace's demo
+(launch/demo.launch, the paper's Figure 2). Bags are made by the tests, never by hand."""
+import os
+import signal
+import subprocess
+import time
+
+import rospkg
+import rospy
+from damn_msgs.msg import ArbiterState
+
+TOPICS = ['damn/turn/votes', 'damn/turn/state', 'damn/speed/votes', 'damn/speed/state', 'damn/command']
+
+
+def workspace_root():
+    return os.path.normpath(os.path.join(rospkg.RosPack().get_path('damn_rviz'), '..', '..'))
+
+
+def artifacts_dir():
+    d = os.environ.get('DAMN_TEST_ARTIFACTS') or os.path.join(workspace_root(), 'test_artifacts')
+    os.makedirs(d, exist_ok=True)
+    return d
+
+
+def stop(proc, timeout=15.0):
+    """SIGINT a process this test started (roslaunch / rosbag shut down cleanly on it)."""
+    if proc.poll() is None:
+        proc.send_signal(signal.SIGINT)
+        try:
+            proc.wait(timeout)
+        except subprocess.TimeoutExpired:
+            proc.kill()
+            proc.wait()
+
+
+def record_demo_bag(path, seconds=3.0, log_dir=None):
+    """Starts launch/demo.launch, waits for the first turn state, records `seconds` of
+    TOPICS to `path`, stops the demo. Returns path. Raises on timeout."""
+    log_dir = log_dir or os.path.dirname(path)
+    demo = subprocess.Popen(['roslaunch', os.path.join(workspace_root(), 'launch', 'demo.launch')],
+                            stdout=open(os.path.join(log_dir, 'demo.log'), 'w'), stderr=subprocess.STDOUT)
+    try:
+        rospy.wait_for_message('damn/turn/state', ArbiterState, timeout=30.0)
+        rospy.wait_for_message('damn/speed/state', ArbiterState, timeout=10.0)
+        rec = subprocess.run(['rosbag', 'record', '-q', '-O', path, '--duration=%g' % seconds] + TOPICS,
+                             timeout=seconds + 30.0)
+        if rec.returncode != 0:
+            raise RuntimeError('rosbag record exited %d' % rec.returncode)
+    finally:
+        stop(demo)
+    deadline = time.time() + 10.0
+    while not os.path.exists(path) and time.time() < deadline:  # .active is renamed on close
+        time.sleep(0.1)
+    if not os.path.exists(path):
+        raise RuntimeError('rosbag record wrote no %s' % path)
+    return path
