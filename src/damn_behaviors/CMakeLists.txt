@@ -43,7 +43,7 @@ target_include_directories(damn_behaviors_nodelets PUBLIC include ${catkin_INCLU
 target_link_libraries(damn_behaviors_nodelets damn_behaviors_core ${catkin_LIBRARIES} ${PCL_LIBRARIES})
 add_dependencies(damn_behaviors_nodelets ${catkin_EXPORTED_TARGETS})
 
-catkin_install_python(PROGRAMS scripts/teleoperation DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+catkin_install_python(PROGRAMS scripts/teleoperation scripts/run_claims DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(TARGETS damn_behaviors_core damn_behaviors_nodelets
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
