@@ -21,11 +21,12 @@
   <exec_depend>rospy</exec_depend>
   <exec_depend>python3-matplotlib</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
-  <exec_depend>tf2_ros</exec_depend>
 
   <test_depend>gtest</test_depend>
   <test_depend>rostest</test_depend>
   <test_depend>damn_arbiter</test_depend>
+  <test_depend>rosgraph_msgs</test_depend>
+  <test_depend>python3-yaml</test_depend>
 
   <export>
     <rviz plugin="${prefix}/plugin_description.xml"/>

@@ -116,6 +116,10 @@ VoteHistogramDisplay::~VoteHistogramDisplay() {
 void VoteHistogramDisplay::onInitialize() {
   MFDClass::onInitialize();
   frame_property_->setFrameManager(context_->getFrameManager());
+  {
+    std::lock_guard<std::mutex> lock(frame_mutex_);
+    fixed_frame_copy_ = fixed_frame_.toStdString();
+  }
   visual_ = std::make_unique<VoteHistogramVisual>(context_->getSceneManager(), scene_node_);
   updateFrame();
   updateSettings();
@@ -176,16 +180,26 @@ void VoteHistogramDisplay::unsubscribe() {
 }
 
 void VoteHistogramDisplay::onRawMessage(const damn_msgs::ArbiterState::ConstPtr& msg) {
-  if (!msg->header.frame_id.empty()) {
-    tf_filter_->add(msg);
-    return;
-  }
-  auto copy = boost::make_shared<damn_msgs::ArbiterState>(*msg);
+  damn_msgs::ArbiterState::ConstPtr m = msg;
+  bool in_fixed_frame = false;
   {
     std::lock_guard<std::mutex> lock(frame_mutex_);
-    copy->header.frame_id = default_frame_;
+    if (msg->header.frame_id.empty()) {
+      auto copy = boost::make_shared<damn_msgs::ArbiterState>(*msg);
+      copy->header.frame_id = default_frame_;
+      m = copy;
+    }
+    in_fixed_frame = m->header.frame_id == fixed_frame_copy_;
   }
-  tf_filter_->add(copy);
+  // Already in the fixed frame: no transform needed (works without any tf, e.g. the demo).
+  if (in_fixed_frame) incomingMessage(m);
+  else tf_filter_->add(m);
+}
+
+void VoteHistogramDisplay::fixedFrameChanged() {
+  MFDClass::fixedFrameChanged();
+  std::lock_guard<std::mutex> lock(frame_mutex_);
+  fixed_frame_copy_ = fixed_frame_.toStdString();
 }
 
 void VoteHistogramDisplay::updateFrame() {
@@ -260,7 +274,10 @@ void VoteHistogramDisplay::processMessage(const damn_msgs::ArbiterState::ConstPt
   const auto t0 = std::chrono::steady_clock::now();
   Ogre::Vector3 position;
   Ogre::Quaternion orientation;
-  if (!context_->getFrameManager()->getTransform(msg->header, position, orientation)) {
+  if (msg->header.frame_id == fixed_frame_.toStdString()) {
+    position = Ogre::Vector3::ZERO;
+    orientation = Ogre::Quaternion::IDENTITY;
+  } else if (!context_->getFrameManager()->getTransform(msg->header, position, orientation)) {
     setStatus(rviz::StatusProperty::Error, "Transform",
               QString("no transform from '%1' to '%2'").arg(msg->header.frame_id.c_str(), qPrintable(fixed_frame_)));
     return;

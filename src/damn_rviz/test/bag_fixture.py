@@ -33,15 +33,25 @@ def stop(proc, timeout=15.0):
             proc.wait()
 
 
+def start_demo(log_path):
+    """Starts launch/demo.launch and waits for its first turn and speed states."""
+    demo = subprocess.Popen(['roslaunch', os.path.join(workspace_root(), 'launch', 'demo.launch')],
+                            stdout=open(log_path, 'w'), stderr=subprocess.STDOUT)
+    try:
+        rospy.wait_for_message('damn/turn/state', ArbiterState, timeout=30.0)
+        rospy.wait_for_message('damn/speed/state', ArbiterState, timeout=10.0)
+    except Exception:
+        stop(demo)
+        raise
+    return demo
+
+
 def record_demo_bag(path, seconds=3.0, log_dir=None):
     """Starts launch/demo.launch, waits for the first turn state, records `seconds` of
     TOPICS to `path`, stops the demo. Returns path. Raises on timeout."""
     log_dir = log_dir or os.path.dirname(path)
-    demo = subprocess.Popen(['roslaunch', os.path.join(workspace_root(), 'launch', 'demo.launch')],
-                            stdout=open(os.path.join(log_dir, 'demo.log'), 'w'), stderr=subprocess.STDOUT)
+    demo = start_demo(os.path.join(log_dir, 'demo.log'))
     try:
-        rospy.wait_for_message('damn/turn/state', ArbiterState, timeout=30.0)
-        rospy.wait_for_message('damn/speed/state', ArbiterState, timeout=10.0)
         rec = subprocess.run(['rosbag', 'record', '-q', '-O', path, '--duration=%g' % seconds] + TOPICS,
                              timeout=seconds + 30.0)
         if rec.returncode != 0:

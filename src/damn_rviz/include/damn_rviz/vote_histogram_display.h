@@ -47,6 +47,7 @@ class VoteHistogramDisplay : public rviz::MessageFilterDisplay<damn_msgs::Arbite
   void onInitialize() override;
   void subscribe() override;
   void unsubscribe() override;
+  void fixedFrameChanged() override;
   void processMessage(const damn_msgs::ArbiterState::ConstPtr& msg) override;
 
  private Q_SLOTS:
@@ -93,8 +94,9 @@ class VoteHistogramDisplay : public rviz::MessageFilterDisplay<damn_msgs::Arbite
   std::string last_space_;
 
   ros::Subscriber raw_sub_;
-  std::mutex frame_mutex_;
-  std::string default_frame_;
+  std::mutex frame_mutex_;  // guards default_frame_ and fixed_frame_copy_
+  std::string default_frame_;     // Frame property, for messages without a frame_id
+  std::string fixed_frame_copy_;  // fixed frame, readable from the ROS callback thread
 
   std::mutex status_mutex_;
   std::map<std::string, int> status_levels_;
