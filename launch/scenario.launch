@@ -24,6 +24,7 @@
   <arg name="mode" default="damn" doc="arbitration mode of both arbiters: damn, priority, average"/>
   <arg name="weights" default="" doc="mode_manager weight set to apply at start ('' = the config's weights)"/>
   <arg name="behaviors" default="true" doc="driver:=damn: start the behaviors of launch/behaviors.launch"/>
+  <arg name="goal_seeking" default="true" doc="driver:=damn: start goal seeking with the other behaviors"/>
   <arg name="output" default="log"/>
 
   <include file="$(find damn_sim)/launch/sim.launch">
@@ -51,6 +52,7 @@
     <include if="$(arg behaviors)" file="$(dirname)/behaviors.launch">
       <arg name="manager" value="$(arg manager)"/>
       <arg name="weights" value="$(arg weights)"/>
+      <arg name="goal_seeking" value="$(arg goal_seeking)"/>
     </include>
   </group>
 

@@ -28,6 +28,7 @@ add_library(damn_behaviors_core
   src/core/limit_turn.cpp
   src/core/obstacle_memory.cpp
   src/core/obstacle_votes.cpp
+  src/core/unit_resampling.cpp
 )
 target_include_directories(damn_behaviors_core PUBLIC include)
 set_target_properties(damn_behaviors_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
@@ -38,12 +39,13 @@ add_library(damn_behaviors_nodelets
   src/nodelets/obstacle_avoidance_nodelet.cpp
   src/nodelets/limit_turn_nodelet.cpp
   src/nodelets/goal_seeking_nodelet.cpp
+  src/nodelets/road_following_nodelet.cpp
 )
 target_include_directories(damn_behaviors_nodelets PUBLIC include ${catkin_INCLUDE_DIRS} ${PCL_INCLUDE_DIRS})
 target_link_libraries(damn_behaviors_nodelets damn_behaviors_core ${catkin_LIBRARIES} ${PCL_LIBRARIES})
 add_dependencies(damn_behaviors_nodelets ${catkin_EXPORTED_TARGETS})
 
-catkin_install_python(PROGRAMS scripts/teleoperation scripts/run_claims DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+catkin_install_python(PROGRAMS scripts/teleoperation scripts/run_claims scripts/annotated_map DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(TARGETS damn_behaviors_core damn_behaviors_nodelets
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
@@ -54,6 +56,16 @@ install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
   catkin_add_gtest(test_behaviors_core
-    test/test_arc_evaluator.cpp test/test_votes.cpp test/test_goal_seeking.cpp test/test_obstacle_memory.cpp test/test_ground_filter.cpp)
+    test/test_arc_evaluator.cpp test/test_votes.cpp test/test_goal_seeking.cpp test/test_obstacle_memory.cpp test/test_ground_filter.cpp test/test_unit_resampling.cpp)
   target_link_libraries(test_behaviors_core damn_behaviors_core gtest_main)
+  catkin_add_nosetests(test/test_regions.py)
+  add_rostest(test/conformance.test)
+
+  # Benchmarks: built with the tests, run by `make bench` (bench/run.sh).
+  find_package(benchmark QUIET)
+  if(benchmark_FOUND)
+    add_executable(bench_arc bench/bench_arc.cpp)
+    target_link_libraries(bench_arc damn_behaviors_core benchmark::benchmark)
+    add_dependencies(tests bench_arc)
+  endif()
 endif()

@@ -8,4 +8,7 @@
   <class name="damn_behaviors/GoalSeeking" type="damn_behaviors::GoalSeekingNodelet" base_class_type="nodelet::Nodelet">
     <description>Pure pursuit towards goal points in the map frame, as Gaussian turn votes and slowing speed votes.</description>
   </class>
+  <class name="damn_behaviors/RoadFollowing" type="damn_behaviors::RoadFollowingNodelet" base_class_type="nodelet::Nodelet">
+    <description>ALVINN-like road units (damn_msgs/RoadUnits) resampled onto the turn votes with a Gaussian.</description>
+  </class>
 </library>

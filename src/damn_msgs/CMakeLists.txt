@@ -8,6 +8,7 @@ add_message_files(FILES
   BehaviorState.msg
   ArbiterState.msg
   Command.msg
+  RoadUnits.msg
 )
 add_service_files(FILES SetWeights.srv)
 generate_messages(DEPENDENCIES std_msgs)

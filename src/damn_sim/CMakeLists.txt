@@ -55,7 +55,7 @@ install(TARGETS damn_sim_core sim_node sim_bench
 install(DIRECTORY include/damn_sim/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY launch worlds DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 catkin_install_python(PROGRAMS
-  scripts/scripted_driver scripts/scenario_runner scripts/generate_world scripts/run_batch scripts/world_goals
+  scripts/scripted_driver scripts/scenario_runner scripts/generate_world scripts/run_batch scripts/world_goals scripts/road_detector
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)

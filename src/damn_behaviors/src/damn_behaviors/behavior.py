@@ -15,12 +15,15 @@ every option; only the arbiter applies weights. Twenty lines make a behavior::
 
 Parameters (private): ~name (node name), ~rate (Hz, the constructor's default),
 ~lifetime (s, 0 = arbiter timeout), ~<space>/min, ~<space>/max, ~<space>/count.
-Publishes damn/<space>/votes (damn_msgs/VoteArray) at ~rate, stamped with the cycle time.
+Publishes damn/<space>/votes (damn_msgs/VoteArray) at ~rate, stamped with the cycle time,
+and a diagnostic status "behavior <name>" (published, bad votes, bad inputs by source).
 """
 import math
 
+import diagnostic_updater
 import rospy
 from damn_msgs.msg import VoteArray
+from diagnostic_msgs.msg import DiagnosticStatus
 
 
 def gaussian(values, desired, width):
@@ -51,6 +54,21 @@ class Behavior:
             self._pubs[space] = rospy.Publisher('damn/%s/votes' % space, VoteArray, queue_size=10, tcp_nodelay=True)
         self.bad_inputs = {}
         self.bad_votes = 0
+        self.published = 0
+        self._updater = diagnostic_updater.Updater()
+        self._updater.setHardwareID('damn_behavior_' + self.name)
+        self._updater.add('behavior ' + self.name, self._diagnose)
+
+    def _diagnose(self, stat):
+        if self.bad_votes:
+            stat.summary(DiagnosticStatus.ERROR, 'computed bad votes')
+        else:
+            stat.summary(DiagnosticStatus.OK, 'voting')
+        stat.add('messages published', str(self.published))
+        stat.add('bad vote vectors', str(self.bad_votes))
+        for key, n in sorted(self.bad_inputs.items()):
+            stat.add('bad input ' + key, str(n))
+        return stat
 
     def vote(self, now):
         """Return {space: [votes]} for the spaces to vote on this cycle, or None to stay silent."""
@@ -81,7 +99,9 @@ class Behavior:
                             lifetime=rospy.Duration(self.lifetime))
             msg.header.stamp = now
             self._pubs[space].publish(msg)
+            self.published += 1
 
     def spin(self):
         rospy.Timer(rospy.Duration(1.0 / self.rate), self._cycle)
+        rospy.Timer(rospy.Duration(1.0), lambda _: self._updater.update())
         rospy.spin()

@@ -89,7 +89,28 @@ class ObstacleAvoidanceNodelet : public Behavior {
     }
   }
 
+  // A malformed cloud (data shorter than its header claims) would make the conversion
+  // read past the buffer: reject it before touching the data.
+  static std::string malformed(const sensor_msgs::PointCloud2& c) {
+    if (c.point_step == 0 && c.width * c.height > 0) return "point_step is 0";
+    if (static_cast<std::uint64_t>(c.row_step) < static_cast<std::uint64_t>(c.width) * c.point_step) return "row_step < width * point_step";
+    if (c.data.size() < static_cast<std::uint64_t>(c.row_step) * c.height) return "data shorter than row_step * height";
+    for (const char* f : {"x", "y", "z"}) {
+      bool found = false;
+      for (const auto& field : c.fields)
+        if (field.name == f) found = field.datatype == sensor_msgs::PointField::FLOAT32 && field.offset + 4 <= c.point_step;
+      if (!found) return std::string("no float32 field '") + f + "'";
+    }
+    return "";
+  }
+
   void onCloud(const sensor_msgs::PointCloud2::ConstPtr& msg) {
+    const std::string bad = malformed(*msg);
+    if (!bad.empty()) {
+      std::lock_guard<std::mutex> lock(mutex());
+      return reportBadInput("points", "malformed PointCloud2: " + bad);
+    }
+    const auto t0 = std::chrono::steady_clock::now();
     tf2::Transform base_from_cloud, odom_from_base;
     if (!lookup(base_frame_, msg->header.frame_id, msg->header.stamp, &base_from_cloud) ||
         !lookup(odom_frame_, base_frame_, msg->header.stamp, &odom_from_base))
@@ -135,6 +156,8 @@ class ObstacleAvoidanceNodelet : public Behavior {
     memory_->insert(obstacles, msg->header.stamp.toSec());
     last_cloud_ = msg->header.stamp;
     last_obstacles_ = obstacles.size();
+    cloud_ms_sum_ += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    ++clouds_;
   }
 
   // Plane a x + b y + c z + d = 0 with (a, b, c) a unit normal pointing up.
@@ -185,6 +208,10 @@ class ObstacleAvoidanceNodelet : public Behavior {
     stat.add("obstacle points in last cloud", last_obstacles_);
     stat.addf("arc evaluation (ms)", "%.2f", eval_ms_);
     stat.addf("safe speed on current arc (m/s)", "%.2f", safe_speed_);
+    stat.addf("cloud processing mean (ms)", "%.2f", clouds_ ? cloud_ms_sum_ / clouds_ : 0.0);
+    stat.add("clouds processed", clouds_total_ += clouds_);
+    clouds_ = 0;
+    cloud_ms_sum_ = 0.0;
   }
 
   ArcEvaluatorParams arc_;
@@ -205,7 +232,8 @@ class ObstacleAvoidanceNodelet : public Behavior {
   std::size_t last_obstacles_ = 0;
   std::vector<Point2> odom_points_, base_points_;
   std::vector<double> free_;
-  double eval_ms_ = 0.0, safe_speed_ = 0.0;
+  double eval_ms_ = 0.0, safe_speed_ = 0.0, cloud_ms_sum_ = 0.0;
+  std::uint64_t clouds_ = 0, clouds_total_ = 0;
 };
 
 }  // namespace damn_behaviors

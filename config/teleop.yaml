@@ -1,0 +1,39 @@
+# launch/teleop.launch: STRIPE-style teleoperation (waypoints from rviz Publish Point, or a
+# joystick Twist on teleop/cmd_vel) kept safe by obstacle avoidance and limit turn.
+turn_arbiter:
+  space: turn
+  min: -0.2
+  max: 0.2
+  count: 81
+  rate: 10.0
+  smoothing_sigma: 0.01
+  vote_timeout: 1.0
+  behaviors:
+    obstacle_avoidance: {weight: 0.75, veto: true, safety: true}
+    limit_turn: {weight: 0.1, veto: true, safety: true}
+    teleoperation: {weight: 0.25}
+speed_arbiter:
+  space: speed
+  min: 0.0
+  max: 5.0
+  count: 51
+  rate: 10.0
+  smoothing_sigma: 0.1
+  vote_timeout: 1.0
+  behaviors:
+    obstacle_avoidance: {weight: 0.75, veto: true, safety: true}
+    limit_turn: {weight: 0.1, veto: true, safety: true}
+    teleoperation: {weight: 0.25}
+command_mux: {state_timeout: 0.5}
+obstacle_avoidance:
+  rate: 10.0
+  horizon: 20.0
+  margin: 0.3
+  decel: 2.0
+  memory: {max_age: 30.0, radius: 40.0}
+limit_turn: {rate: 10.0, max_lateral_accel: 2.0}
+mode_manager:
+  modes:
+    teleop:
+      turn: {teleoperation: 0.25, obstacle_avoidance: 0.75}
+teleoperation: {rate: 10.0, speed: 2.5, turn_width: 0.03}

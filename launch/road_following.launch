@@ -1,0 +1,27 @@
+<launch>
+  <!-- Road following (paper, sec. 2.2, Figure 5) in the simulator: damn_sim's road_detector
+       plays ALVINN, RoadFollowing resamples its units onto the turn votes, obstacle avoidance
+       and limit turn keep the vehicle safe, goal seeking follows the waypoints, and
+       annotated_map switches weight sets by the world's regions (road / cross_country). -->
+  <arg name="world" default="$(find damn_sim)/worlds/winding_road.yaml"/>
+  <arg name="config" default="$(dirname)/../config/road_following.yaml"/>
+  <arg name="mode" default="damn" doc="arbitration mode"/>
+  <arg name="result" default=""/>
+  <arg name="timeout" default="240"/>
+  <arg name="real_time_factor" default="1.0"/>
+  <arg name="manager" default="damn_manager"/>
+  <include file="$(dirname)/scenario.launch">
+    <arg name="world" value="$(arg world)"/>
+    <arg name="driver" value="damn"/>
+    <arg name="behaviors_config" value="$(arg config)"/>
+    <arg name="mode" value="$(arg mode)"/>
+    <arg name="result" value="$(arg result)"/>
+    <arg name="timeout" value="$(arg timeout)"/>
+    <arg name="real_time_factor" value="$(arg real_time_factor)"/>
+    <arg name="manager" value="$(arg manager)"/>
+    <arg name="output" value="screen"/>
+  </include>
+  <node pkg="damn_sim" type="road_detector" name="road_detector"/>
+  <node pkg="nodelet" type="nodelet" name="road_following" args="load damn_behaviors/RoadFollowing $(arg manager)" required="true"/>
+  <node pkg="damn_behaviors" type="annotated_map" name="annotated_map"/>
+</launch>

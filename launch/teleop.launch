@@ -1,0 +1,22 @@
+<launch>
+  <!-- STRIPE-style teleoperation (paper, sec. 2.2) in the simulator: click waypoints with
+       rviz "Publish Point" (clicked_point) or publish them on teleop/waypoint, or drive
+       with a joystick Twist on teleop/cmd_vel; obstacle avoidance and limit turn still vote,
+       so the vehicle stays safe. No goal seeking: the operator leads. -->
+  <arg name="world" default="$(find damn_sim)/worlds/slalom.yaml"/>
+  <arg name="config" default="$(dirname)/../config/teleop.yaml"/>
+  <arg name="result" default=""/>
+  <arg name="timeout" default="600"/>
+  <arg name="real_time_factor" default="1.0"/>
+  <include file="$(dirname)/scenario.launch">
+    <arg name="world" value="$(arg world)"/>
+    <arg name="driver" value="damn"/>
+    <arg name="behaviors_config" value="$(arg config)"/>
+    <arg name="goal_seeking" value="false"/>
+    <arg name="result" value="$(arg result)"/>
+    <arg name="timeout" value="$(arg timeout)"/>
+    <arg name="real_time_factor" value="$(arg real_time_factor)"/>
+    <arg name="output" value="screen"/>
+  </include>
+  <node pkg="damn_behaviors" type="teleoperation" name="teleoperation" output="screen"/>
+</launch>
