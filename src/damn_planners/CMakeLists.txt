@@ -1,0 +1,46 @@
+cmake_minimum_required(VERSION 3.10)
+project(damn_planners)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+add_compile_options(-Wall -Wextra)
+
+find_package(catkin REQUIRED COMPONENTS
+  damn_arbiter damn_behaviors damn_msgs diagnostic_updater geometry_msgs nav_msgs nodelet pluginlib roscpp
+  sensor_msgs tf2 tf2_ros tf2_geometry_msgs)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES damn_planners_core
+  CATKIN_DEPENDS damn_arbiter damn_behaviors damn_msgs diagnostic_updater geometry_msgs nav_msgs nodelet roscpp
+                 sensor_msgs tf2 tf2_ros
+)
+
+# Planning algorithms: plain C++, no ROS types.
+add_library(damn_planners_core
+  src/core/cost_grid.cpp
+  src/core/dstar_lite.cpp
+  src/core/astar.cpp
+)
+target_include_directories(damn_planners_core PUBLIC include)
+set_target_properties(damn_planners_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+install(TARGETS damn_planners_core
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  find_package(PNG REQUIRED)
+  catkin_add_gtest(test_planners_core
+    test/test_dstar_lite.cpp test/test_map_suite.cpp test/png_map.cpp)
+  target_include_directories(test_planners_core PRIVATE test ${PNG_INCLUDE_DIRS})
+  target_compile_definitions(test_planners_core PRIVATE MAPS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test/maps")
+  target_link_libraries(test_planners_core damn_planners_core ${PNG_LIBRARIES} gtest_main)
+
+  # The benchmark is built with the tests and run by `make bench` (bench/run.sh), not by `make test`.
+  add_executable(bench_replan bench/bench_replan.cpp)
+  target_link_libraries(bench_replan damn_planners_core)
+  add_dependencies(tests bench_replan)
+endif()

@@ -1,0 +1,15 @@
+#!/usr/bin/env bash
+# damn_planners benchmark (run by `make bench`): D* Lite vs from-scratch A* on the identical
+# update sequence, 1000 x 1000 grid of 0.2 m cells, 150 m drive, 20 m sensing radius.
+# Binary: built with the `tests` target. BENCH_BIN overrides its directory (e.g. devel_plan).
+set -euo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
+root=$(cd "$here/../../.." && pwd)
+bin="${BENCH_BIN:-$root/devel/lib/damn_planners}"
+echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2- | sed 's/^ //')"
+for step in 1.0 0.4; do
+  for seed in 1 2; do
+    echo "--- $bin/bench_replan --seed $seed --step $step"
+    "$bin/bench_replan" --seed "$seed" --step "$step"
+  done
+done

@@ -1,0 +1,79 @@
+#pragma once
+// CostGrid: an 8-connected grid of traversal costs, the map every planner here searches.
+// One byte per cell:
+//   0 .. 253  known, cost-weighted (0 = free); the cell's multiplier is 1 + cost_weight * c / 253
+//   254       lethal (no edge enters or leaves it)
+//   255       unknown: optimistic, multiplier 1 + unknown_cost (0 = as free; the paper's
+//             "unknown environment": assume traversable until sensed)
+// The edge between 8-neighbours a and b costs len * (m(a) + m(b)) / 2 in cells (len = 1 or
+// sqrt 2), infinite if either end is lethal or, for a diagonal, if either corner cell it
+// cuts is lethal. Edges are symmetric, so a search from the goal gives cost-to-goal.
+// Plain C++, no ROS types.
+#include <array>
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace damn_planners {
+
+using Cost = std::uint8_t;
+constexpr Cost kFree = 0;
+constexpr Cost kMaxWeighted = 253;
+constexpr Cost kLethal = 254;
+constexpr Cost kUnknown = 255;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+struct CostGridParams {
+  double cost_weight = 4.0;   // multiplier of a cell at cost 253 is 1 + cost_weight (>= 0)
+  double unknown_cost = 0.0;  // extra multiplier of unknown cells (>= 0; 0 = optimistic, as free)
+
+  // "" if usable, else "<field>: <reason>".
+  std::string check() const;
+};
+
+class CostGrid {
+ public:
+  // Neighbour offsets, directions 0..7; dir and (dir + 4) % 8 are opposite.
+  static constexpr std::array<int, 8> kDx{1, 1, 0, -1, -1, -1, 0, 1};
+  static constexpr std::array<int, 8> kDy{0, 1, 1, 1, 0, -1, -1, -1};
+
+  CostGrid(int width, int height, const CostGridParams& params = {}, Cost fill = kUnknown);
+
+  int width() const { return w_; }
+  int height() const { return h_; }
+  int size() const { return w_ * h_; }
+  int index(int x, int y) const { return y * w_ + x; }
+  int cellX(int i) const { return i % w_; }
+  int cellY(int i) const { return i / w_; }
+  bool inside(int x, int y) const { return x >= 0 && y >= 0 && x < w_ && y < h_; }
+
+  Cost at(int i) const { return cells_[static_cast<std::size_t>(i)]; }
+  Cost at(int x, int y) const { return at(index(x, y)); }
+  // Changes one cell. Planners that keep state must be told (DStarLite::cellsChanged).
+  void set(int i, Cost c) { cells_[static_cast<std::size_t>(i)] = c; }
+  bool lethal(int i) const { return at(i) == kLethal; }
+  const std::vector<Cost>& cells() const { return cells_; }
+
+  // Multiplier of a cell (infinite for lethal), and the smallest one any cell can have
+  // (scales the admissible octile heuristic).
+  double multiplier(Cost c) const { return mult_[c]; }
+  double minMultiplier() const { return min_mult_; }
+  // Neighbour of cell i in direction dir, or -1 outside the grid.
+  int neighbour(int i, int dir) const {
+    const int x = cellX(i) + kDx[static_cast<std::size_t>(dir)], y = cellY(i) + kDy[static_cast<std::size_t>(dir)];
+    return inside(x, y) ? index(x, y) : -1;
+  }
+  // Cost (in cells) of the edge from i to its neighbour n = neighbour(i, dir) >= 0.
+  double edgeCost(int i, int dir, int n) const;
+  // Octile distance between two cells times minMultiplier(): a consistent heuristic.
+  double heuristic(int a, int b) const;
+
+ private:
+  int w_, h_;
+  std::vector<Cost> cells_;
+  std::array<double, 256> mult_{};
+  double min_mult_ = 1.0;
+};
+
+}  // namespace damn_planners

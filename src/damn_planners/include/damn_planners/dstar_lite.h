@@ -1,0 +1,85 @@
+#pragma once
+// DStarLite: Koenig & Likhachev's D* Lite (optimized version, Fig. 4 of "Fast Replanning
+// for Navigation in Unknown Terrain", 2005) on a CostGrid. It searches backwards from the
+// goal, so g(s) is the cost-to-goal of cell s: the grid of "how best to reach the goal
+// from any location" that the paper's D* behavior votes from (sec. 2.2, Figure 6).
+//   - moveStart(): the robot moved; keys are shifted by k_m += h(s_last, s_start) instead
+//     of re-keying the queue.
+//   - cellsChanged(): only the changed cells and their 8 neighbours are re-evaluated.
+//   - plan(): ComputeShortestPath until the start and every target cell (setTargets: e.g.
+//     the cells the behavior will query) have exact costs; only as much of the grid as
+//     that needs is expanded.
+// Flat per-cell arrays (g, rhs, heap position, a visit stamp) and an IndexedHeap.
+// Costs are in cells (multiply by the resolution for metres). Plain C++, no ROS types.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "damn_planners/cost_grid.h"
+#include "damn_planners/indexed_heap.h"
+
+namespace damn_planners {
+
+struct PlanStats {
+  std::uint64_t expansions = 0;  // vertices popped and expanded by the last plan()
+  std::uint64_t updates = 0;     // vertices re-evaluated by cellsChanged() since the last plan()
+};
+
+class DStarLite {
+ public:
+  // The grid must outlive the planner; its size must not change.
+  explicit DStarLite(const CostGrid& grid);
+
+  // A new search towards `goal` from `start` (cell indices): forgets everything.
+  void reset(int start, int goal);
+  // The robot is now at `start`.
+  void moveStart(int start);
+  // The grid's cost changed at these cells (duplicates are fine).
+  void cellsChanged(const std::vector<int>& cells);
+  // Cells whose cost-to-goal must be exact after plan() (in addition to the start).
+  void setTargets(const std::vector<int>& cells) { targets_ = cells; }
+  // ComputeShortestPath. Returns true if the goal is reachable from the start.
+  bool plan();
+
+  bool initialized() const { return goal_ >= 0; }
+  int start() const { return start_; }
+  int goal() const { return goal_; }
+  // Cost-to-goal of a cell (cells); exact for the start and the targets after plan(),
+  // and for every cell exact() says; kInf if unreachable.
+  double costToGoal(int cell) const { return g_[static_cast<std::size_t>(cell)]; }
+  double rhs(int cell) const { return rhs_[static_cast<std::size_t>(cell)]; }
+  // Locally consistent and not above the queue's top key: the g-value is the true cost.
+  bool exact(int cell) const;
+  bool reachable() const { return g_[static_cast<std::size_t>(start_)] < kInf; }
+  // The path start .. goal following the cheapest edge + g; false if unreachable.
+  bool path(std::vector<int>* cells) const;
+  const PlanStats& stats() const { return stats_; }
+  std::uint64_t totalExpansions() const { return total_expansions_; }
+  std::size_t queueSize() const { return open_.size(); }
+  // Bytes of planner state (excluding the grid itself), and per cell.
+  std::size_t bytes() const;
+  // For tests: "" if every rhs equals its one-step lookahead and every inconsistent cell
+  // is queued with its current key, else the first violation. O(cells).
+  std::string checkInvariants() const;
+
+ private:
+  Key calculateKey(int s) const;
+  double bestRhs(int s) const;
+  void updateVertex(int s);
+  bool satisfied(int s) const;
+  bool needsWork();
+
+  const CostGrid& grid_;
+  std::vector<double> g_, rhs_;
+  std::vector<std::uint32_t> stamp_;
+  std::uint32_t stamp_now_ = 0;
+  IndexedHeap open_;
+  std::vector<int> targets_;
+  std::size_t next_target_ = 0;
+  int start_ = -1, goal_ = -1, last_ = -1;
+  double km_ = 0.0;
+  PlanStats stats_;
+  std::uint64_t total_expansions_ = 0;
+};
+
+}  // namespace damn_planners

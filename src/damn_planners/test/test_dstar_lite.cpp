@@ -1,0 +1,206 @@
+// D* Lite and A* against a from-scratch Dijkstra on random grids and random update
+// sequences: after every update batch, the cost-to-goal of the start, of every cell on the
+// path, of every target and of every cell exact() vouches for equals Dijkstra's.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "damn_planners/astar.h"
+#include "damn_planners/dstar_lite.h"
+#include "reference.h"
+
+namespace damn_planners {
+namespace {
+
+Cost randomCost(std::mt19937& rng, double lethal, double weighted, double unknown) {
+  const double r = std::uniform_real_distribution<double>(0, 1)(rng);
+  if (r < lethal) return kLethal;
+  if (r < lethal + weighted) return static_cast<Cost>(std::uniform_int_distribution<int>(1, kMaxWeighted)(rng));
+  if (r < lethal + weighted + unknown) return kUnknown;
+  return kFree;
+}
+
+bool same(double a, double b) { return (a == kInf && b == kInf) || std::abs(a - b) <= 1e-9 * std::max(1.0, std::abs(b)); }
+
+// Checks the planner against Dijkstra; returns the number of cells checked.
+int checkAgainstDijkstra(const CostGrid& grid, const DStarLite& planner, const std::vector<int>& targets,
+                         const std::string& where) {
+  const std::vector<double> d = dijkstra(grid, planner.goal());
+  int checked = 0;
+  const int s = planner.start();
+  EXPECT_EQ(planner.reachable(), d[static_cast<std::size_t>(s)] < kInf) << where;
+  EXPECT_PRED2(same, planner.costToGoal(s), d[static_cast<std::size_t>(s)]) << where << " start " << s;
+  std::vector<int> path;
+  if (planner.path(&path)) {
+    EXPECT_EQ(path.back(), planner.goal()) << where;
+    EXPECT_PRED2(same, pathCost(grid, path), d[static_cast<std::size_t>(s)]) << where << " path cost";
+    for (const int c : path) {
+      EXPECT_PRED2(same, planner.costToGoal(c), d[static_cast<std::size_t>(c)]) << where << " path cell " << c;
+      ++checked;
+    }
+  } else {
+    EXPECT_FALSE(planner.reachable()) << where << ": reachable but no path";
+  }
+  for (const int t : targets) {
+    if (grid.lethal(t)) continue;
+    EXPECT_PRED2(same, planner.costToGoal(t), d[static_cast<std::size_t>(t)]) << where << " target " << t;
+    ++checked;
+  }
+  for (int c = 0; c < grid.size(); ++c) {
+    if (!planner.exact(c)) continue;
+    EXPECT_PRED2(same, planner.costToGoal(c), d[static_cast<std::size_t>(c)]) << where << " exact cell " << c;
+    ++checked;
+  }
+  return checked;
+}
+
+class RandomGrids : public ::testing::TestWithParam<int> {};
+
+TEST_P(RandomGrids, MatchesDijkstraAfterEveryUpdateBatch) {
+  const int seed = GetParam();
+  std::mt19937 rng(static_cast<unsigned>(seed));
+  const int w = std::uniform_int_distribution<int>(8, 40)(rng), h = std::uniform_int_distribution<int>(8, 40)(rng);
+  CostGridParams params;
+  params.cost_weight = std::uniform_real_distribution<double>(0, 6)(rng);
+  params.unknown_cost = seed % 3 == 0 ? 0.5 : 0.0;
+  CostGrid grid(w, h, params);
+  for (int i = 0; i < grid.size(); ++i) grid.set(i, randomCost(rng, 0.2, 0.2, 0.3));
+  std::uniform_int_distribution<int> cell(0, grid.size() - 1);
+  int start = cell(rng), goal = cell(rng);
+  grid.set(start, kFree);
+  grid.set(goal, kFree);
+  DStarLite planner(grid);
+  AStar astar(grid);
+  planner.reset(start, goal);
+  std::vector<int> targets;
+  for (int batch = 0; batch < 25; ++batch) {
+    const std::string where = "seed " + std::to_string(seed) + " batch " + std::to_string(batch);
+    targets.clear();
+    for (int i = 0; i < 4; ++i) targets.push_back(cell(rng));
+    planner.setTargets(targets);
+    planner.plan();
+    ASSERT_EQ(planner.checkInvariants(), "") << where;
+    checkAgainstDijkstra(grid, planner, targets, where);
+    // A* from scratch finds the same cost.
+    EXPECT_PRED2(same, astar.search(planner.start(), goal), planner.costToGoal(planner.start())) << where << " A*";
+    if (testing::Test::HasFailure()) return;
+    // The robot moves a few cells along the path (or jumps somewhere if there is none).
+    std::vector<int> path;
+    if (planner.path(&path) && path.size() > 1) {
+      start = path[std::min(path.size() - 1, static_cast<std::size_t>(std::uniform_int_distribution<int>(1, 4)(rng)))];
+    } else {
+      start = cell(rng);
+    }
+    planner.moveStart(start);
+    // A batch of changes: costs up and down, near the robot and anywhere, sometimes none.
+    std::vector<int> changed;
+    const int n = batch % 5 == 4 ? 0 : std::uniform_int_distribution<int>(1, 20)(rng);
+    for (int i = 0; i < n; ++i) {
+      int c = cell(rng);
+      if (i % 2 == 0) {  // near the robot
+        const int x = grid.cellX(start) + std::uniform_int_distribution<int>(-3, 3)(rng);
+        const int y = grid.cellY(start) + std::uniform_int_distribution<int>(-3, 3)(rng);
+        if (grid.inside(x, y)) c = grid.index(x, y);
+      }
+      grid.set(c, randomCost(rng, 0.35, 0.3, 0.1));
+      changed.push_back(c);
+    }
+    planner.cellsChanged(changed);
+    ASSERT_EQ(planner.checkInvariants(), "") << where << " after cellsChanged";
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Seeds, RandomGrids, ::testing::Range(0, 500));
+
+TEST(DStarLite, OpenGridCostIsOctileDistance) {
+  CostGrid grid(50, 30);
+  DStarLite planner(grid);
+  planner.reset(grid.index(2, 3), grid.index(40, 20));
+  ASSERT_TRUE(planner.plan());
+  EXPECT_NEAR(planner.costToGoal(grid.index(2, 3)), 17 * M_SQRT2 + 21, 1e-9);
+  std::vector<int> path;
+  ASSERT_TRUE(planner.path(&path));
+  EXPECT_EQ(path.size(), 39u);  // max(dx, dy) + 1 cells
+}
+
+TEST(DStarLite, ReplanningExpandsFarLessThanTheFirstPlan) {
+  CostGrid grid(200, 200);
+  DStarLite planner(grid);
+  planner.reset(grid.index(10, 100), grid.index(190, 100));
+  ASSERT_TRUE(planner.plan());
+  // A wall across the straight line, then a small change far behind the robot.
+  std::vector<int> wall;
+  for (int y = 80; y < 120; ++y) {
+    grid.set(grid.index(100, y), kLethal);
+    wall.push_back(grid.index(100, y));
+  }
+  planner.cellsChanged(wall);
+  ASSERT_TRUE(planner.plan());
+  const auto d = dijkstra(grid, grid.index(190, 100));
+  EXPECT_NEAR(planner.costToGoal(grid.index(10, 100)), d[static_cast<std::size_t>(grid.index(10, 100))], 1e-9);
+  planner.moveStart(grid.index(11, 100));
+  grid.set(grid.index(180, 10), kLethal);
+  planner.cellsChanged({grid.index(180, 10)});
+  ASSERT_TRUE(planner.plan());
+  EXPECT_LT(planner.stats().expansions, 50u);
+}
+
+TEST(DStarLite, UnreachableGoalAndRecovery) {
+  CostGrid grid(20, 20, {}, kFree);
+  std::vector<int> ring;
+  for (int x = 5; x <= 15; ++x)
+    for (int y = 5; y <= 15; ++y)
+      if (x == 5 || x == 15 || y == 5 || y == 15) ring.push_back(grid.index(x, y));
+  for (int c : ring) grid.set(c, kLethal);
+  DStarLite planner(grid);
+  planner.reset(grid.index(1, 1), grid.index(10, 10));
+  EXPECT_FALSE(planner.plan());
+  EXPECT_FALSE(planner.reachable());
+  std::vector<int> path;
+  EXPECT_FALSE(planner.path(&path));
+  grid.set(grid.index(10, 5), kFree);  // a door
+  planner.cellsChanged({grid.index(10, 5)});
+  EXPECT_TRUE(planner.plan());
+  const auto d = dijkstra(grid, grid.index(10, 10));
+  EXPECT_NEAR(planner.costToGoal(grid.index(1, 1)), d[static_cast<std::size_t>(grid.index(1, 1))], 1e-9);
+}
+
+TEST(DStarLite, NoCornerCutting) {
+  CostGrid grid(3, 3, {}, kFree);
+  grid.set(grid.index(1, 0), kLethal);
+  grid.set(grid.index(0, 1), kLethal);
+  EXPECT_EQ(grid.edgeCost(grid.index(0, 0), 1, grid.index(1, 1)), kInf);
+  DStarLite planner(grid);
+  planner.reset(grid.index(0, 0), grid.index(2, 2));
+  EXPECT_FALSE(planner.plan());
+}
+
+TEST(AStar, PathIsOptimalOnWeightedGrid) {
+  std::mt19937 rng(3);
+  CostGrid grid(60, 60, {}, kFree);
+  for (int i = 0; i < grid.size(); ++i) grid.set(i, randomCost(rng, 0.25, 0.3, 0.1));
+  const int s = grid.index(0, 0), g = grid.index(59, 59);
+  grid.set(s, kFree);
+  grid.set(g, kFree);
+  AStar astar(grid);
+  std::vector<int> path;
+  const double cost = astar.search(s, g, &path);
+  const auto d = dijkstra(grid, g);
+  EXPECT_PRED2(same, cost, d[static_cast<std::size_t>(s)]);
+  if (cost < kInf) {
+    EXPECT_PRED2(same, pathCost(grid, path), cost);
+  }
+}
+
+TEST(CostGridParams, RejectsBadValues) {
+  CostGridParams p;
+  EXPECT_EQ(p.check(), "");
+  p.cost_weight = -1;
+  EXPECT_NE(p.check().find("cost_weight"), std::string::npos);
+  p = {};
+  p.unknown_cost = std::nan("");
+  EXPECT_NE(p.check().find("unknown_cost"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace damn_planners
