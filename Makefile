@@ -7,8 +7,8 @@ export ROS_PYTHON_VERSION := 3
 JOBS ?= 2
 BUILD_TYPE ?= Release
 CATKIN_MAKE := catkin_make -DPYTHON_EXECUTABLE=/usr/bin/python3 -DCMAKE_BUILD_TYPE=$(BUILD_TYPE) -DCATKIN_WHITELIST_PACKAGES= -DCATKIN_BLACKLIST_PACKAGES=
-# Seconds the demo runs for; 0 = until Ctrl-C.
-DURATION ?= 0
+# Extra roslaunch args for the demo, e.g. DEMO_ARGS="rviz:=true world:=src/damn_sim/worlds/wall_gap.yaml"
+DEMO_ARGS ?=
 
 .PHONY: all deps build test demo bench install clean
 
@@ -24,7 +24,7 @@ test: build
 	scripts/run_tests.sh -j$(JOBS)
 
 demo: build
-	source devel/setup.bash && roslaunch launch/demo.launch duration:=$(DURATION)
+	source devel/setup.bash && roslaunch launch/demo.launch $(DEMO_ARGS)
 
 bench: build
 	scripts/run_bench.sh -j$(JOBS)

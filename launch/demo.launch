@@ -9,6 +9,7 @@
   <arg name="result" default="" doc="result YAML ('' = print only)"/>
   <arg name="timeout" default="180" doc="s of sim time"/>
   <arg name="real_time_factor" default="1.0" doc="sim speed; 0 = as fast as possible"/>
+  <arg name="rviz" default="false" doc="also start rviz with src/damn_rviz/rviz/demo.rviz"/>
   <include file="$(dirname)/scenario.launch">
     <arg name="world" value="$(arg world)"/>
     <arg name="driver" value="damn"/>
@@ -20,4 +21,5 @@
     <arg name="real_time_factor" value="$(arg real_time_factor)"/>
     <arg name="output" value="screen"/>
   </include>
+  <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find damn_rviz)/rviz/demo.rviz"/>
 </launch>

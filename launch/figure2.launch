@@ -2,8 +2,8 @@
   <!-- `make demo`: the paper's Figure 2 with two scripted turn behaviors and a scripted
        speed behavior; command_monitor prints the fused command each cycle. -->
   <arg name="duration" default="0" doc="s to run (0 = until Ctrl-C)"/>
-  <arg name="config" default="$(find damn_arbiter)/config/demo.yaml"/>
-  <arg name="rviz" default="false" doc="also start rviz with src/damn_rviz/rviz/demo.rviz"/>
+  <arg name="config" default="$(find damn_arbiter)/config/figure2.yaml"/>
+  <arg name="rviz" default="false" doc="also start rviz with src/damn_rviz/rviz/figure2.rviz"/>
   <include file="$(dirname)/arbiter.launch"><arg name="config" value="$(arg config)"/></include>
 
   <node pkg="damn_arbiter" type="scripted_behavior" name="behavior_1">
@@ -18,5 +18,5 @@
   <node pkg="damn_arbiter" type="command_monitor" name="command_monitor" output="screen" required="true">
     <param name="duration" value="$(arg duration)"/>
   </node>
-  <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find damn_rviz)/rviz/demo.rviz"/>
+  <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find damn_rviz)/rviz/figure2.rviz"/>
 </launch>

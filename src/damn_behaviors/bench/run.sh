@@ -9,7 +9,7 @@ root=$(cd "$(dirname "$0")/../../.." && pwd)
 port=$(/usr/bin/python3 -c 'import socket; s=socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')
 export ROS_MASTER_URI=http://127.0.0.1:$port
 log=$(mktemp -d)
-roslaunch -p "$port" "$root/launch/demo_sim.launch" timeout:=40 >"$log/demo.log" 2>&1 &
+roslaunch -p "$port" "$root/launch/demo.launch" timeout:=40 >"$log/demo.log" 2>&1 &
 demo=$!
 trap 'kill $demo 2>/dev/null || true; wait 2>/dev/null || true' EXIT
 until rostopic list 2>/dev/null | grep -q /diagnostics; do sleep 0.5; done

@@ -1,5 +1,5 @@
 """Test fixture: records a short bag of the DAMN topics from the workspace's demo
-(launch/demo.launch, the paper's Figure 2). Bags are made by the tests, never by hand."""
+(launch/figure2.launch, the paper's Figure 2). Bags are made by the tests, never by hand."""
 import os
 import signal
 import subprocess
@@ -34,8 +34,8 @@ def stop(proc, timeout=15.0):
 
 
 def start_demo(log_path):
-    """Starts launch/demo.launch and waits for its first turn and speed states."""
-    demo = subprocess.Popen(['roslaunch', os.path.join(workspace_root(), 'launch', 'demo.launch')],
+    """Starts launch/figure2.launch and waits for its first turn and speed states."""
+    demo = subprocess.Popen(['roslaunch', os.path.join(workspace_root(), 'launch', 'figure2.launch')],
                             stdout=open(log_path, 'w'), stderr=subprocess.STDOUT)
     try:
         rospy.wait_for_message('damn/turn/state', ArbiterState, timeout=30.0)
@@ -47,7 +47,7 @@ def start_demo(log_path):
 
 
 def record_demo_bag(path, seconds=3.0, log_dir=None):
-    """Starts launch/demo.launch, waits for the first turn state, records `seconds` of
+    """Starts launch/figure2.launch, waits for the first turn state, records `seconds` of
     TOPICS to `path`, stops the demo. Returns path. Raises on timeout."""
     log_dir = log_dir or os.path.dirname(path)
     demo = start_demo(os.path.join(log_dir, 'demo.log'))
