@@ -35,6 +35,7 @@ set_target_properties(damn_behaviors_core PROPERTIES POSITION_INDEPENDENT_CODE O
 
 add_library(damn_behaviors_nodelets
   src/nodelets/behavior.cpp
+  src/nodelets/cloud_obstacles.cpp
   src/nodelets/vehicle_state.cpp
   src/nodelets/obstacle_avoidance_nodelet.cpp
   src/nodelets/limit_turn_nodelet.cpp

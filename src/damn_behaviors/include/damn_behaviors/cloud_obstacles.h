@@ -1,0 +1,64 @@
+#pragma once
+// CloudObstacles: the point cloud front end shared by behaviors that sense obstacles
+// (ObstacleAvoidance, damn_planners' DStarBehavior): a sensor_msgs/PointCloud2 in any
+// frame -> base_link via tf2 (range-limited, NaN returns skipped) -> voxel filter -> ground
+// removal (ground_filter.h) -> 2-D obstacle points in a target frame (odom, map, ...).
+// Private parameters (configure()):
+//   ~max_range (m, 40), ~voxel (m, 0.1; 0 = off), ~ransac_threshold (m, 0.15, ground: plane),
+//   ~ground (local | band | plane), ~min_height (0.3 m), ~max_height (2.5 m), ~ground_cell (1.0 m),
+//   ~base_frame (base_link), ~<frame_param> (the target frame, e.g. ~odom_frame = odom).
+#include <sensor_msgs/PointCloud2.h>
+#include <tf2/LinearMath/Transform.h>
+#include <tf2_ros/buffer.h>
+#include <tf2_ros/transform_listener.h>
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "damn_behaviors/clearance_grid.h"
+#include "damn_behaviors/ground_filter.h"
+
+namespace damn_behaviors {
+
+// Parameters of the point cloud front end (ground model: ground_filter.h).
+struct CloudFilterParams {
+  double max_range = 40.0;         // m from base_link; farther points are ignored
+  double voxel = 0.1;              // m, voxel filter leaf size (0 = off)
+  double ransac_threshold = 0.15;  // m, plane inlier distance for ground: plane (RANSAC fit)
+};
+
+class CloudObstacles {
+ public:
+  using Reporter = std::function<void(const std::string& source, const std::string& reason)>;
+
+  // Reads and validates the parameters above; throws std::runtime_error("~name: why").
+  void configure(const ros::NodeHandle& pnh, const std::string& frame_param, const std::string& default_frame);
+  // Starts the tf listener on nh. `report` is called (on the caller's thread, no locks
+  // taken) for every bad cloud or missing transform.
+  void start(ros::NodeHandle& nh, Reporter report);
+  // The obstacle points of one cloud in frame() (x, y); false if the cloud was unusable
+  // (already reported). Not thread-safe: call from one subscriber thread.
+  bool process(const sensor_msgs::PointCloud2& msg, std::vector<Point2>* obstacles);
+
+  const std::string& frame() const { return frame_; }
+  const std::string& baseFrame() const { return base_frame_; }
+  tf2_ros::Buffer& tf() { return *tf_; }
+  // Why a cloud cannot be read safely (data shorter than its header claims, no float32
+  // x/y/z), or "" if it can.
+  static std::string malformed(const sensor_msgs::PointCloud2& c);
+
+ private:
+  bool lookup(const std::string& target, const std::string& source, const ros::Time& t, tf2::Transform* out);
+
+  CloudFilterParams filter_;
+  GroundFilterParams ground_;
+  std::string frame_ = "odom", base_frame_ = "base_link";
+  std::unique_ptr<tf2_ros::Buffer> tf_;
+  std::unique_ptr<tf2_ros::TransformListener> listener_;
+  Reporter report_;
+  std::vector<Point3> points3_, obstacles3_;
+};
+
+}  // namespace damn_behaviors

@@ -1,0 +1,140 @@
+#include "damn_behaviors/cloud_obstacles.h"
+
+#include <pcl/filters/voxel_grid.h>
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+#include <pcl/segmentation/sac_segmentation.h>
+#include <pcl_conversions/pcl_conversions.h>
+#include <tf2_geometry_msgs/tf2_geometry_msgs.h>
+
+#include <cmath>
+
+#include "damn_arbiter/ros_params.h"
+
+namespace damn_behaviors {
+
+namespace {
+
+// Plane a x + b y + c z + d = 0 with (a, b, c) a unit normal pointing up.
+void fitGround(const pcl::PointCloud<pcl::PointXYZ>::Ptr& cloud, double threshold, double plane[4]) {
+  pcl::SACSegmentation<pcl::PointXYZ> seg;
+  seg.setModelType(pcl::SACMODEL_PERPENDICULAR_PLANE);
+  seg.setMethodType(pcl::SAC_RANSAC);
+  seg.setAxis(Eigen::Vector3f(0, 0, 1));
+  seg.setEpsAngle(0.35);
+  seg.setDistanceThreshold(threshold);
+  seg.setMaxIterations(100);
+  seg.setInputCloud(cloud);
+  pcl::ModelCoefficients coeff;
+  pcl::PointIndices inliers;
+  seg.segment(inliers, coeff);
+  if (coeff.values.size() != 4 || inliers.indices.size() < 50) return;
+  const double sign = coeff.values[2] < 0 ? -1.0 : 1.0;
+  for (int i = 0; i < 4; ++i) plane[i] = sign * coeff.values[static_cast<std::size_t>(i)];
+}
+
+}  // namespace
+
+void CloudObstacles::configure(const ros::NodeHandle& pnh, const std::string& frame_param, const std::string& default_frame) {
+  using damn_arbiter::failParam;
+  using damn_arbiter::readParam;
+  frame_ = default_frame;
+  readParam(pnh, "ground", &ground_.model);
+  readParam(pnh, "min_height", &ground_.min_height);
+  readParam(pnh, "max_height", &ground_.max_height);
+  readParam(pnh, "ground_cell", &ground_.cell);
+  readParam(pnh, "max_range", &filter_.max_range);
+  readParam(pnh, "voxel", &filter_.voxel);
+  readParam(pnh, "ransac_threshold", &filter_.ransac_threshold);
+  readParam(pnh, frame_param, &frame_);
+  readParam(pnh, "base_frame", &base_frame_);
+  if (!(filter_.max_range > 0)) failParam("max_range", "must be > 0 m");
+  if (filter_.voxel < 0) failParam("voxel", "must be >= 0 m");
+  if (!(filter_.ransac_threshold > 0)) failParam("ransac_threshold", "must be > 0 m");
+  if (frame_.empty()) failParam(frame_param, "must not be empty");
+  if (base_frame_.empty()) failParam("base_frame", "must not be empty");
+  const std::string err = ground_.check();
+  if (!err.empty()) throw std::runtime_error("~" + err);
+}
+
+void CloudObstacles::start(ros::NodeHandle& nh, Reporter report) {
+  report_ = std::move(report);
+  tf_ = std::make_unique<tf2_ros::Buffer>();
+  listener_ = std::make_unique<tf2_ros::TransformListener>(*tf_, nh);
+}
+
+std::string CloudObstacles::malformed(const sensor_msgs::PointCloud2& c) {
+  if (c.point_step == 0 && c.width * c.height > 0) return "point_step is 0";
+  if (static_cast<std::uint64_t>(c.row_step) < static_cast<std::uint64_t>(c.width) * c.point_step) return "row_step < width * point_step";
+  if (c.data.size() < static_cast<std::uint64_t>(c.row_step) * c.height) return "data shorter than row_step * height";
+  for (const char* f : {"x", "y", "z"}) {
+    bool found = false;
+    for (const auto& field : c.fields)
+      if (field.name == f) found = field.datatype == sensor_msgs::PointField::FLOAT32 && field.offset + 4 <= c.point_step;
+    if (!found) return std::string("no float32 field '") + f + "'";
+  }
+  return "";
+}
+
+bool CloudObstacles::lookup(const std::string& target, const std::string& source, const ros::Time& t, tf2::Transform* out) {
+  try {
+    tf2::fromMsg(tf_->lookupTransform(target, source, t, ros::Duration(0.1)).transform, *out);
+    return true;
+  } catch (const tf2::TransformException& e) {
+    report_("tf", e.what());
+    return false;
+  }
+}
+
+bool CloudObstacles::process(const sensor_msgs::PointCloud2& msg, std::vector<Point2>* obstacles) {
+  obstacles->clear();
+  // A malformed cloud would make the conversion read past the buffer: reject it first.
+  const std::string bad = malformed(msg);
+  if (!bad.empty()) {
+    report_("points", "malformed PointCloud2: " + bad);
+    return false;
+  }
+  tf2::Transform base_from_cloud, target_from_base;
+  if (!lookup(base_frame_, msg.header.frame_id, msg.header.stamp, &base_from_cloud) ||
+      !lookup(frame_, base_frame_, msg.header.stamp, &target_from_base))
+    return false;
+  pcl::PointCloud<pcl::PointXYZ> cloud;
+  try {
+    pcl::fromROSMsg(msg, cloud);
+  } catch (const std::exception& e) {
+    report_("points", std::string("not an x, y, z cloud: ") + e.what());
+    return false;
+  }
+  // Into base_link; NaN points are "no return" and are skipped, not errors.
+  pcl::PointCloud<pcl::PointXYZ>::Ptr base(new pcl::PointCloud<pcl::PointXYZ>);
+  base->reserve(cloud.size());
+  const double r2 = filter_.max_range * filter_.max_range;
+  for (const auto& p : cloud) {
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) continue;
+    const tf2::Vector3 b = base_from_cloud * tf2::Vector3(p.x, p.y, p.z);
+    if (b.x() * b.x() + b.y() * b.y() > r2) continue;
+    base->push_back(pcl::PointXYZ(static_cast<float>(b.x()), static_cast<float>(b.y()), static_cast<float>(b.z())));
+  }
+  if (filter_.voxel > 0 && !base->empty()) {
+    pcl::VoxelGrid<pcl::PointXYZ> grid;
+    const float leaf = static_cast<float>(filter_.voxel);
+    grid.setLeafSize(leaf, leaf, leaf);
+    grid.setInputCloud(base);
+    pcl::PointCloud<pcl::PointXYZ>::Ptr filtered(new pcl::PointCloud<pcl::PointXYZ>);
+    grid.filter(*filtered);
+    base = filtered;
+  }
+  double plane[4] = {0, 0, 1, 0};  // z = 0: base_link is on the ground (REP 105)
+  if (ground_.model == "plane" && base->size() > 100) fitGround(base, filter_.ransac_threshold, plane);
+  points3_.clear();
+  for (const auto& p : *base) points3_.push_back({p.x, p.y, p.z});
+  obstaclePoints(ground_, points3_, plane, &obstacles3_);
+  obstacles->reserve(obstacles3_.size());
+  for (const Point3& p : obstacles3_) {
+    const tf2::Vector3 o = target_from_base * tf2::Vector3(p.x, p.y, p.z);
+    obstacles->push_back({static_cast<float>(o.x()), static_cast<float>(o.y())});
+  }
+  return true;
+}
+
+}  // namespace damn_behaviors
