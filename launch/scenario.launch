@@ -25,6 +25,7 @@
   <arg name="weights" default="" doc="mode_manager weight set to apply at start ('' = the config's weights)"/>
   <arg name="behaviors" default="true" doc="driver:=damn: start the behaviors of launch/behaviors.launch"/>
   <arg name="goal_seeking" default="true" doc="driver:=damn: start goal seeking with the other behaviors"/>
+  <arg name="extra_launch" default="" doc="driver:=damn: one more launch file to include, e.g. a planner behavior ('' = none); it must declare the arg `manager`"/>
   <arg name="output" default="log"/>
 
   <include file="$(find damn_sim)/launch/sim.launch">
@@ -53,6 +54,9 @@
       <arg name="manager" value="$(arg manager)"/>
       <arg name="weights" value="$(arg weights)"/>
       <arg name="goal_seeking" value="$(arg goal_seeking)"/>
+    </include>
+    <include if="$(eval extra_launch != '')" file="$(arg extra_launch)">
+      <arg name="manager" value="$(arg manager)"/>
     </include>
   </group>
 

@@ -11,7 +11,7 @@ find_package(catkin REQUIRED COMPONENTS
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES damn_planners_core
+  LIBRARIES damn_planners_core damn_planners_nodelets
   CATKIN_DEPENDS damn_arbiter damn_behaviors damn_msgs diagnostic_updater geometry_msgs nav_msgs nodelet roscpp
                  sensor_msgs tf2 tf2_ros
 )
@@ -21,23 +21,37 @@ add_library(damn_planners_core
   src/core/cost_grid.cpp
   src/core/dstar_lite.cpp
   src/core/astar.cpp
+  src/core/obstacle_grid.cpp
+  src/core/arc_votes.cpp
 )
-target_include_directories(damn_planners_core PUBLIC include)
+# damn_behaviors' plain headers (arc.h) only; no ROS types.
+target_include_directories(damn_planners_core PUBLIC include ${damn_behaviors_INCLUDE_DIRS})
 set_target_properties(damn_planners_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
-install(TARGETS damn_planners_core
+# Thin ROS wrappers.
+add_library(damn_planners_nodelets src/nodelets/dstar_behavior_nodelet.cpp)
+target_include_directories(damn_planners_nodelets PUBLIC include ${catkin_INCLUDE_DIRS})
+target_link_libraries(damn_planners_nodelets damn_planners_core ${catkin_LIBRARIES})
+add_dependencies(damn_planners_nodelets ${catkin_EXPORTED_TARGETS})
+
+install(TARGETS damn_planners_core damn_planners_nodelets
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(DIRECTORY launch config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
   find_package(PNG REQUIRED)
   catkin_add_gtest(test_planners_core
-    test/test_dstar_lite.cpp test/test_map_suite.cpp test/png_map.cpp)
+    test/test_dstar_lite.cpp test/test_map_suite.cpp test/test_arc_votes.cpp test/png_map.cpp)
   target_include_directories(test_planners_core PRIVATE test ${PNG_INCLUDE_DIRS})
   target_compile_definitions(test_planners_core PRIVATE MAPS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test/maps")
   target_link_libraries(test_planners_core damn_planners_core ${PNG_LIBRARIES} gtest_main)
+
+  # Closed loop in the simulator (roslaunch on its own master, about a minute).
+  catkin_add_nosetests(test/test_cul_de_sac.py DEPENDENCIES damn_planners_nodelets)
 
   # The benchmark is built with the tests and run by `make bench` (bench/run.sh), not by `make test`.
   add_executable(bench_replan bench/bench_replan.cpp)

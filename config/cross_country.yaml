@@ -1,0 +1,68 @@
+# Cross-country driving with a map-based planner (launch/cross_country.launch): the demo's
+# behaviors (config/demo.yaml: obstacle avoidance, limit turn, goal seeking) plus the D*
+# Lite planner behavior `dstar` on the turn arbiter (paper, sec. 2.2 and Figure 6: it votes
+# on each turn by the cost-to-goal a fixed distance ahead along the arc). Goal seeking
+# still sets the speed; dstar's turn votes outweigh its straight-at-the-goal pull, so the
+# vehicle detours around traps such as the cul-de-sac.
+# Every parameter is documented in the damn_arbiter, damn_behaviors and damn_planners READMEs.
+turn_arbiter:
+  space: turn
+  min: -0.2
+  max: 0.2
+  count: 81
+  rate: 10.0
+  smoothing_sigma: 0.01
+  vote_timeout: 1.0
+  behaviors:
+    obstacle_avoidance: {weight: 0.75, veto: true, safety: true}
+    limit_turn:         {weight: 0.1, veto: true, safety: true}
+    goal_seeking:       {weight: 0.25}
+    teleoperation:      {weight: 0.25}
+    dstar:              {weight: 0.6}
+speed_arbiter:
+  space: speed
+  min: 0.0
+  max: 5.0
+  count: 51
+  rate: 10.0
+  smoothing_sigma: 0.1
+  vote_timeout: 1.0
+  behaviors:
+    obstacle_avoidance: {weight: 0.75, veto: true, safety: true}
+    limit_turn:         {weight: 0.1, veto: true, safety: true}
+    goal_seeking:       {weight: 0.25}
+    teleoperation:      {weight: 0.25}
+command_mux:
+  state_timeout: 0.5
+obstacle_avoidance:
+  rate: 10.0
+  horizon: 20.0          # m of arc evaluated
+  margin: 0.3            # m clearance around the footprint
+  decel: 2.0             # m/s^2 assumed for the stopping distance
+  memory: {max_age: 30.0, radius: 40.0}
+limit_turn:
+  rate: 10.0
+  max_lateral_accel: 2.0
+goal_seeking:
+  rate: 5.0
+  cruise_speed: 3.0
+  arrival_radius: 3.0
+dstar:
+  rate: 2.0              # Hz, a deliberative behavior
+  resolution: 0.25       # m per cell
+  origin_x: -100.0       # m, grid corner in the map frame
+  origin_y: -100.0
+  width: 200.0           # m
+  height: 200.0          # m
+  half_width: 1.0        # m, vehicle half-width ...
+  margin: 0.3            # m ... plus margin = lethal inflation around obstacles
+  cost_radius: 2.0       # m beyond the inflation over which the cost falls to 0
+  cost_weight: 4.0       # multiplier 1 + cost_weight at the inflation edge
+  lookahead: 10.0        # m along each arc to the voted point (Figure 6)
+  min_cost_range: 3.0    # m, cost spread that maps onto the full vote range
+  arrival_radius: 3.0    # m, as goal_seeking
+  max_range: 40.0        # m of lidar range used
+mode_manager:
+  modes:
+    oa75: {turn: {obstacle_avoidance: 0.75, goal_seeking: 0.25}, speed: {obstacle_avoidance: 0.75, goal_seeking: 0.25}}
+    oa90: {turn: {obstacle_avoidance: 0.9, goal_seeking: 0.1}, speed: {obstacle_avoidance: 0.9, goal_seeking: 0.1}}

@@ -1,0 +1,11 @@
+<launch>
+  <!-- The D* Lite planner behavior (damn_planners/DStarBehavior) as a nodelet in the arbiters'
+       manager. Its parameters: the `dstar` section of the config arbiter.launch loads (see
+       src/damn_planners/README.md); the turn arbiter must list `dstar` among its behaviors.
+       Usable as scenario.launch's extra_launch (it takes the `manager` arg). -->
+  <arg name="manager" default="damn_manager" doc="nodelet manager to load into"/>
+  <arg name="points" default="lidar/points" doc="PointCloud2 topic the grid is built from"/>
+  <node pkg="nodelet" type="nodelet" name="dstar" args="load damn_planners/DStarBehavior $(arg manager)" required="true">
+    <remap from="points" to="$(arg points)"/>
+  </node>
+</launch>

@@ -1,0 +1,66 @@
+"""Closed loop in the cul-de-sac (goal behind a U-shaped trap, damn_sim/worlds/cul_de_sac.yaml):
+launch/cross_country.launch (goal seeking + obstacle avoidance + limit turn + the D* Lite
+behavior) reaches the goal with no collision; the same behaviors without D* Lite
+(launch/scenario.launch, config/demo.yaml) do not within 60 s. Each run is a real roslaunch
+on its own master, at real_time_factor 4, ended by the scenario runner's result."""
+import os
+import shutil
+import socket
+import subprocess
+import tempfile
+import unittest
+
+import yaml
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.normpath(os.path.join(HERE, '..', '..', '..'))
+WORLD = os.path.join(ROOT, 'src', 'damn_sim', 'worlds', 'cul_de_sac.yaml')
+
+
+def free_port():
+    s = socket.socket()
+    s.bind(('127.0.0.1', 0))
+    port = s.getsockname()[1]
+    s.close()
+    return port
+
+
+def run(tmp, launch, *args, wall_timeout=150):
+    port = free_port()
+    env = dict(os.environ, ROS_MASTER_URI='http://127.0.0.1:%d' % port, ROS_HOME=tmp, ROS_LOG_DIR=tmp)
+    result = os.path.join(tmp, 'result.yaml')
+    cmd = ['roslaunch', '-p', str(port), os.path.join(ROOT, 'launch', launch), 'world:=' + WORLD,
+           'result:=' + result, 'commit:=test', 'real_time_factor:=4'] + list(args)
+    proc = subprocess.run(cmd, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, timeout=wall_timeout)
+    log = proc.stdout.decode(errors='replace')
+    assert os.path.exists(result), 'no result file; roslaunch output:\n' + log[-3000:]
+    with open(result) as f:
+        return yaml.safe_load(f), log
+
+
+class CulDeSacTest(unittest.TestCase):
+    def setUp(self):
+        self.tmp = tempfile.mkdtemp(prefix='damn_planners_')
+
+    def tearDown(self):
+        shutil.rmtree(self.tmp, ignore_errors=True)
+
+    def test_dstar_escapes_the_trap(self):
+        r, log = run(self.tmp, 'cross_country.launch', 'timeout:=90')
+        self.assertTrue(r['reached_goal'], '%s\n%s' % (r, log[-2000:]))
+        self.assertEqual(r['outcome'], 'goal')
+        self.assertEqual(r['collisions'], 0, r)
+        # The detour round the U: longer than the 70 m straight line, far shorter than wandering.
+        self.assertGreater(r['path_length'], 70.0)
+        self.assertLess(r['path_length'], 120.0)
+
+    def test_without_dstar_the_trap_holds(self):
+        r, log = run(self.tmp, 'scenario.launch', 'driver:=damn', 'timeout:=60',
+                     'behaviors_config:=' + os.path.join(ROOT, 'config', 'demo.yaml'))
+        self.assertFalse(r['reached_goal'], 'goal seeking + obstacle avoidance alone escaped the cul-de-sac: '
+                         'the baseline this test compares against has changed (%s)' % r)
+
+
+if __name__ == '__main__':
+    import rosunit
+    rosunit.unitrun('damn_planners', 'test_cul_de_sac', CulDeSacTest)
