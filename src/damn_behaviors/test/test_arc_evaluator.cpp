@@ -72,7 +72,9 @@ TEST(ArcEvaluator, ObstacleOnTheLeftBlocksLeftArcs) {
   eval.setObstacles({{6.0f, 3.5f}});
   EXPECT_LT(eval.freeDistance(0.1), 10.0);
   EXPECT_DOUBLE_EQ(eval.freeDistance(-0.1), 20.0);
-  EXPECT_DOUBLE_EQ(eval.freeDistance(0.0), 20.0);  // passes 3.5 m beside it: 1.25 + 0.3 needed
+  EXPECT_DOUBLE_EQ(eval.freeDistance(0.0), 20.0);  // passes 3.5 m beside it: about 1.1 + 0.3 needed
+  EXPECT_LE(eval.circleRadius(), 1.1 + 1e-9);
+  EXPECT_GE(eval.circleOffsets().size(), 5u);
 }
 
 TEST(ArcEvaluator, ObstacleInsideFootprintIsZero) {

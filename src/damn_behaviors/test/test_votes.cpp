@@ -7,14 +7,18 @@
 using namespace damn_behaviors;
 
 TEST(ObstacleVotes, TurnVoteFromFreeDistance) {
-  ObstacleVoteParams p;  // decel 2, min_distance 1, horizon 20
+  ObstacleVoteParams p;  // decel 2, min_distance 1, clear_distance 8
   EXPECT_FLOAT_EQ(turnVote(p, 0.5, 0.0), -1.0f);
-  EXPECT_FLOAT_EQ(turnVote(p, 20.0, 0.0), 1.0f);
-  EXPECT_NEAR(turnVote(p, 10.5, 0.0), 0.0f, 1e-6);  // halfway between 1 and 20
+  EXPECT_FLOAT_EQ(turnVote(p, 8.0, 0.0), 1.0f);
+  EXPECT_FLOAT_EQ(turnVote(p, 20.0, 0.0), 1.0f);    // clear enough: no preference for more
+  EXPECT_NEAR(turnVote(p, 4.5, 0.0), 0.0f, 1e-6);  // halfway between 1 and 8
   // At 4 m/s the stopping distance is 16/4 + 1 = 5 m: 4.9 m free is a collision.
   EXPECT_FLOAT_EQ(turnVote(p, 4.9, 4.0), -1.0f);
   EXPECT_GT(turnVote(p, 5.5, 4.0), -1.0f);
-  EXPECT_LT(turnVote(p, 8.0, 4.0), turnVote(p, 8.0, 1.0));  // faster = more cautious
+  EXPECT_LT(turnVote(p, 6.0, 4.0), turnVote(p, 6.0, 1.0));  // faster = more cautious
+  // At 6 m/s the stop (10 m) is beyond clear_distance: +1 needs stop + 1 m.
+  EXPECT_LT(turnVote(p, 10.5, 6.0), 1.0f);
+  EXPECT_FLOAT_EQ(turnVote(p, 11.0, 6.0), 1.0f);
 }
 
 TEST(ObstacleVotes, SpeedVotesSlowDownWhenShort) {

@@ -17,6 +17,7 @@ struct ArcEvaluatorParams {
   double step = 0.25;          // m between footprint samples along an arc
   double resolution = 0.1;     // m, clearance grid cells
   double max_curvature = 0.2;  // 1/m, sizes the grid window (arcs up to this curvature)
+  double max_overshoot = 0.1;  // m the covering circles may stick out beyond the footprint's sides
 
   // "" if usable, else "<field>: <reason>".
   std::string check() const;
@@ -32,7 +33,8 @@ class ArcEvaluator {
   double freeDistance(double k) const;
   void freeDistances(const std::vector<double>& curvatures, std::vector<double>* out) const;
   const ArcEvaluatorParams& params() const { return p_; }
-  // The footprint is covered by circles along the body axis: their centres (x) and radius.
+  // The footprint is covered by as few circles along the body axis as keep their overshoot
+  // beyond the sides within max_overshoot: their centres (x) and radius.
   const std::vector<double>& circleOffsets() const { return circles_; }
   double circleRadius() const { return radius_; }
 

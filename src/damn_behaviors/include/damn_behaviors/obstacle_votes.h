@@ -2,9 +2,12 @@
 // How ObstacleAvoidance turns free arc lengths into votes.
 //
 // Turn, per arc with free distance d (m), at speed v (m/s):
-//   stop = v^2 / (2 decel) + min_distance
-//   vote = -1                                   if d <= stop   (a collision inside the stopping distance)
-//        = -1 + 2 (d - stop) / (horizon - stop) otherwise      (rising to +1 for an arc clear to the horizon)
+//   stop  = v^2 / (2 decel) + min_distance
+//   clear = max(clear_distance, stop + 1 m)
+//   vote  = -1                                 if d <= stop   (a collision inside the stopping distance)
+//         = -1 + 2 min(1, (d - stop) / (clear - stop))         (rising to +1 for an arc clear for `clear` m)
+// Every arc free for at least `clear` m gets +1: obstacle avoidance does not prefer the
+// most open direction over one that is merely safe, and leaves that choice to the others.
 // Speed, for the free distance d_c of the arc being driven:
 //   v_safe = sqrt(2 decel max(0, d_c - min_distance))
 //   vote(v) = +1 for v <= 0.5 v_safe, falling linearly to -1 at v_safe, -1 above.
@@ -16,7 +19,7 @@ namespace damn_behaviors {
 struct ObstacleVoteParams {
   double decel = 2.0;         // m/s^2, braking deceleration assumed for the stopping distance
   double min_distance = 1.0;  // m, free distance that counts as a collision even when stopped
-  double horizon = 20.0;      // m, free distance that earns +1 (the arc evaluator's horizon)
+  double clear_distance = 8.0;  // m, free distance that earns +1 (at least stop + 1 m)
 
   std::string check() const;
 };

@@ -35,12 +35,15 @@ std::string ArcEvaluatorParams::check() const {
   if (!(step > 0) || step > horizon) return "step: must be in (0, horizon] m";
   if (!(resolution >= 0.02) || resolution > 1.0) return "resolution: must be in [0.02, 1] m";
   if (!(max_curvature > 0)) return "max_curvature: must be > 0 1/m";
+  if (!(max_overshoot > 0.01)) return "max_overshoot: must be > 0.01 m";
   return "";
 }
 
 ArcEvaluator::ArcEvaluator(const ArcEvaluatorParams& params) : p_(params), grid_(makeGrid(params)) {
   const double length = p_.front + p_.rear;
-  const int n = std::max(1, static_cast<int>(std::ceil(length / (2.0 * p_.half_width))));
+  // A circle of radius half_width + overshoot covers the full width over a chord of this length.
+  const double chord = 2.0 * std::sqrt(std::pow(p_.half_width + p_.max_overshoot, 2) - p_.half_width * p_.half_width);
+  const int n = std::max(1, static_cast<int>(std::ceil(length / chord)));
   const double spacing = length / n;
   for (int i = 0; i < n; ++i) circles_.push_back(-p_.rear + spacing * (i + 0.5));
   radius_ = std::hypot(p_.half_width, spacing / 2.0);

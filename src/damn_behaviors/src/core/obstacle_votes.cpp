@@ -8,15 +8,16 @@ namespace damn_behaviors {
 std::string ObstacleVoteParams::check() const {
   if (!(decel > 0)) return "decel: must be > 0 m/s^2";
   if (!(min_distance >= 0)) return "min_distance: must be >= 0 m";
-  if (!(horizon > min_distance)) return "horizon: must be > min_distance";
+  if (!(clear_distance > min_distance)) return "clear_distance: must be > min_distance";
   return "";
 }
 
 float turnVote(const ObstacleVoteParams& p, double d, double speed) {
   const double v = std::isfinite(speed) ? std::abs(speed) : 0.0;
-  const double stop = std::min(p.horizon - 1e-3, v * v / (2.0 * p.decel) + p.min_distance);
+  const double stop = v * v / (2.0 * p.decel) + p.min_distance;
   if (!(d > stop)) return -1.0f;
-  const double t = std::min(1.0, (d - stop) / (p.horizon - stop));
+  const double clear = std::max(p.clear_distance, stop + 1.0);
+  const double t = std::min(1.0, (d - stop) / (clear - stop));
   return static_cast<float>(-1.0 + 2.0 * t);
 }
 

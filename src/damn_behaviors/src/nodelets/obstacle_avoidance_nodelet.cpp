@@ -30,9 +30,10 @@ class ObstacleAvoidanceNodelet : public Behavior {
     readParam(pnh, "horizon", &arc_.horizon);
     readParam(pnh, "step", &arc_.step);
     readParam(pnh, "resolution", &arc_.resolution);
+    readParam(pnh, "max_overshoot", &arc_.max_overshoot);
     readParam(pnh, "decel", &votes_.decel);
     readParam(pnh, "min_distance", &votes_.min_distance);
-    votes_.horizon = arc_.horizon;
+    readParam(pnh, "clear_distance", &votes_.clear_distance);
     readParam(pnh, "memory/resolution", &memory_params_.resolution);
     readParam(pnh, "memory/max_age", &memory_params_.max_age);
     readParam(pnh, "memory/radius", &memory_params_.radius);
