@@ -161,6 +161,28 @@ TEST(Fusion, ModesDiffer) {
   EXPECT_NEAR(prio.command[0], -0.1, 1e-9);
 }
 
+TEST(Fusion, PriorityLetsLighterBehaviorsBreakTies) {
+  // The heavier behavior votes +1 everywhere (e.g. obstacle avoidance in the open): the
+  // lighter one's preference decides, as a subsumption layer that does not fire.
+  std::vector<float> flat(kTurn.size(), 1.0f), right = gaussianVotes(kTurn, -0.1, 0.03);
+  Fusion fusion(kTurn, {0.0});
+  FusionResult r;
+  fusion.fuse({{&flat, 0.9, false}, {&right, 0.1, false}}, ArbitrationMode::kPriority, {0.0}, &r);
+  ASSERT_TRUE(r.valid);
+  EXPECT_NEAR(r.command[0], -0.1, 1e-9);
+  // Once the heavier one has a preference, it alone counts again.
+  std::vector<float> left = gaussianVotes(kTurn, 0.15, 0.03);
+  fusion.fuse({{&left, 0.9, false}, {&right, 0.1, false}}, ArbitrationMode::kPriority, {0.0}, &r);
+  EXPECT_NEAR(r.command[0], 0.15, 1e-9);
+  // A plateau (obstacle avoidance: every arc clear enough is +1) over the left half: the
+  // lighter behavior picks within it, as close to its wish as the plateau allows.
+  std::vector<float> plateau(kTurn.size(), -1.0f);
+  for (std::size_t i = 0; i < kTurn.size(); ++i)
+    if (kTurn.value(i, 0) >= 0.0) plateau[i] = 1.0f;
+  fusion.fuse({{&plateau, 0.9, false}, {&right, 0.1, false}}, ArbitrationMode::kPriority, {0.1}, &r);
+  EXPECT_EQ(r.peak_index, 40);  // curvature 0: the plateau's edge nearest -0.1
+}
+
 TEST(Fusion, AverageRespectsVetoOfEachPreference) {
   std::vector<float> left = gaussianVotes(kTurn, 0.1, 0.03);
   std::vector<float> veto(kTurn.size(), 0.0f);

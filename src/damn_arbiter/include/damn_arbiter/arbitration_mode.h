@@ -3,7 +3,8 @@
 //   damn:     normalized weighted sum of all fresh votes, smoothed, best option refined
 //             (the paper's command fusion).
 //   priority: only the highest-weight fresh behavior's votes count (subsumption-style
-//             baseline the paper argues against, sec. 2.1).
+//             baseline the paper argues against, sec. 2.1); lighter behaviors only break
+//             its ties.
 //   average:  weighted mean of each fresh behavior's preferred command (the vector-addition
 //             / motor-schema baseline, which can pick a command no behavior wanted).
 #include <string>

@@ -4,7 +4,11 @@
 //   smoothed    = Gaussian(combined)
 //   peak        = best option of smoothed that no veto behavior voted -1 on
 //   command     = vertex of the parabola through smoothed[peak-1 .. peak+1]
-// plus the two baselines (priority, average) that the closed-loop tests compare against.
+// plus the two baselines (priority, average) that the closed-loop tests compare against:
+//   priority: the highest-weight fresh behavior's best option; lighter behaviors only
+//             break its ties (a subsumption stack: a layer that does not care lets the
+//             ones below act); refined like the above on that behavior's votes;
+//   average:  the weighted mean of each fresh behavior's own best option.
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -50,10 +54,14 @@ class Fusion {
 
  private:
   void weightedSum(const std::vector<Contribution>& inputs, std::vector<double>* sum) const;
+  long priorityOption(const std::vector<Contribution>& inputs, const std::vector<std::uint8_t>& vetoed,
+                      const std::vector<double>& previous);
 
   CommandSpace space_;
   GaussianSmoother smoother_;
   std::vector<double> scratch_;
+  std::vector<const Contribution*> order_;
+  std::vector<std::uint8_t> allowed_;
 };
 
 }  // namespace damn_arbiter

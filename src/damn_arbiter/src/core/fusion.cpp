@@ -23,6 +23,33 @@ void Fusion::weightedSum(const std::vector<Contribution>& inputs, std::vector<do
     for (double& s : *sum) s /= total;
 }
 
+long Fusion::priorityOption(const std::vector<Contribution>& inputs, const std::vector<std::uint8_t>& vetoed,
+                            const std::vector<double>& previous) {
+  // Behaviors by weight, heaviest first (stable: equal weights keep their order).
+  order_.clear();
+  for (const Contribution& c : inputs)
+    if (c.weight > 0.0) order_.push_back(&c);
+  std::stable_sort(order_.begin(), order_.end(),
+                   [](const Contribution* a, const Contribution* b) { return a->weight > b->weight; });
+  // Each behavior in turn keeps only its best options among those the heavier ones left:
+  // the heaviest decides, the next ones only break its ties (a subsumption stack, where a
+  // layer that does not care lets the layers below act).
+  allowed_ = vetoed;  // 1 = not allowed
+  for (const Contribution* c : order_) {
+    double best = -1e300;
+    for (std::size_t i = 0; i < allowed_.size(); ++i)
+      if (!allowed_[i]) best = std::max(best, static_cast<double>((*c->votes)[i]));
+    std::size_t left = 0;
+    for (std::size_t i = 0; i < allowed_.size(); ++i) {
+      if (!allowed_[i] && (*c->votes)[i] < best - kTieTolerance) allowed_[i] = 1;
+      left += !allowed_[i];
+    }
+    if (left <= 1) break;
+  }
+  scratch_.assign(space_.size(), 0.0);
+  return bestOption(space_, scratch_, allowed_, previous);  // what is left, nearest the last command
+}
+
 void Fusion::fuse(const std::vector<Contribution>& inputs, ArbitrationMode mode,
                   const std::vector<double>& previous, FusionResult* out) {
   const std::size_t n = space_.size();
@@ -41,11 +68,10 @@ void Fusion::fuse(const std::vector<Contribution>& inputs, ArbitrationMode mode,
       if (v[i] <= kVetoThreshold) out->vetoed[i] = 1;
   }
 
+  const Contribution* top = nullptr;  // priority mode: the highest-weight behavior
+  for (const Contribution& c : inputs)
+    if (c.weight > 0.0 && (!top || c.weight > top->weight)) top = &c;
   if (mode == ArbitrationMode::kPriority) {
-    // Highest weight wins; equal weights: the first listed.
-    const Contribution* top = nullptr;
-    for (const Contribution& c : inputs)
-      if (c.weight > 0.0 && (!top || c.weight > top->weight)) top = &c;
     if (top) std::copy(top->votes->begin(), top->votes->end(), out->combined.begin());
     else std::fill(out->combined.begin(), out->combined.end(), 0.0);
   } else {
@@ -76,6 +102,13 @@ void Fusion::fuse(const std::vector<Contribution>& inputs, ArbitrationMode mode,
     for (double& m : mean) m /= total_weight;
     out->command = mean;
     out->peak_index = static_cast<long>(space_.nearest(mean));
+    out->valid = true;
+    return;
+  }
+
+  if (mode == ArbitrationMode::kPriority) {
+    out->peak_index = priorityOption(inputs, out->vetoed, previous);
+    out->command = refinePeak(space_, out->smoothed, out->vetoed, out->peak_index);
     out->valid = true;
     return;
   }
