@@ -22,9 +22,13 @@ add_library(damn_arbiter_core
   src/core/arbiter_core.cpp
   src/core/arbiter_params.cpp
   src/core/arbitration_mode.cpp
+  src/core/camera_footprint.cpp
   src/core/command_space.cpp
+  src/core/field_of_regard.cpp
+  src/core/field_of_regard_params.cpp
   src/core/fusion.cpp
   src/core/gaussian_smoother.cpp
+  src/core/ground_vote_map.cpp
   src/core/peak.cpp
   src/core/resample.cpp
   src/core/vote_validation.cpp
@@ -61,6 +65,8 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_core
     test/test_fusion.cpp test/test_peak.cpp test/test_resample.cpp test/test_arbiter_core.cpp)
   target_link_libraries(test_core damn_arbiter_core gtest_main)
+  catkin_add_gtest(test_field_of_regard test/test_field_of_regard.cpp)
+  target_link_libraries(test_field_of_regard damn_arbiter_core gtest_main)
 
   catkin_add_nosetests(test/test_weight_sets.py)
 
