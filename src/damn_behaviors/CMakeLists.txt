@@ -61,6 +61,7 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_behaviors_core damn_behaviors_core gtest_main)
   catkin_add_nosetests(test/test_regions.py)
   add_rostest(test/conformance.test)
+  catkin_add_nosetests(test/test_closed_loop.py TIMEOUT 900 DEPENDENCIES damn_behaviors_nodelets)
 
   # Benchmarks: built with the tests, run by `make bench` (bench/run.sh).
   find_package(benchmark QUIET)

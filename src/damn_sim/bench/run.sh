@@ -18,3 +18,31 @@ fi
 echo "damn_sim: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2- | sed 's/^ //')"
 echo "command: sim_bench worlds/slalom.yaml $seconds   (target: >= 20x real time with the default lidar)"
 "$bin" "$pkg/worlds/slalom.yaml" "$seconds"
+
+# The ROS node itself (serialising clouds, tf, odom): sim_node with real_time_factor 0 in the
+# slalom world, its /clock against the wall clock over 15 s, with and without the lidar.
+port=$(/usr/bin/python3 -c 'import socket; s=socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')
+export ROS_MASTER_URI=http://127.0.0.1:$port ROS_HOME=$(mktemp -d)
+roscore -p "$port" >"$ROS_HOME/roscore.log" 2>&1 &
+core=$!
+trap 'kill $node $core 2>/dev/null || true; wait 2>/dev/null || true' EXIT
+until rosnode list >/dev/null 2>&1; do sleep 0.2; done
+echo "| sim_node, real_time_factor 0 | real-time factor |"
+echo "|---|---|"
+for lidar in false true; do
+  roslaunch -p "$port" damn_sim sim.launch world:="$pkg/worlds/slalom.yaml" real_time_factor:=0 lidar:=$lidar output:=log >"$ROS_HOME/sim_$lidar.log" 2>&1 &
+  node=$!
+  rtf=$(/usr/bin/python3 - <<'PY'
+import time, rospy
+from rosgraph_msgs.msg import Clock
+rospy.init_node('rtf_probe', anonymous=True, disable_signals=True)
+first = rospy.wait_for_message('/clock', Clock, timeout=30).clock.to_sec()
+t0 = time.time()
+time.sleep(15)
+last = rospy.wait_for_message('/clock', Clock, timeout=10).clock.to_sec()
+print('%.1f' % ((last - first) / (time.time() - t0)))
+PY
+)
+  echo "| lidar $lidar | ${rtf}x |"
+  kill $node; wait $node 2>/dev/null || true
+done

@@ -1,0 +1,41 @@
+"""The paper's claims, small: the closed-loop batch that `make test` keeps (the full table
+is scripts/run_claims). Real simulator, real arbiters and behaviors, through run_batch."""
+import glob
+import os
+import subprocess
+import tempfile
+import unittest
+
+import rospkg
+import yaml
+
+WS = os.path.normpath(os.path.join(rospkg.RosPack().get_path('damn_behaviors'), '..', '..'))
+WORLDS = os.path.join(rospkg.RosPack().get_path('damn_sim'), 'worlds')
+
+
+def batch(worlds, mode, weights=''):
+    out = tempfile.mkdtemp(prefix='damn_closed_loop_%s_' % mode)
+    args = ['rosrun', 'damn_sim', 'run_batch'] + worlds + [
+        '--real-time-factor', '4', '--timeout', '120', '--out-dir', out,
+        '--arg', 'driver:=damn', '--arg', 'behaviors_config:=' + os.path.join(WS, 'config', 'demo.yaml'),
+        '--arg', 'mode:=' + mode]
+    if weights:
+        args += ['--arg', 'weights:=' + weights]
+    subprocess.run(args, check=True, timeout=900)
+    results = {}
+    for path in sorted(glob.glob(os.path.join(out, 'result_*.yaml'))):
+        with open(path) as f:
+            r = yaml.safe_load(f)
+        results[os.path.basename(r['world'])] = r
+    return results
+
+
+class TestClosedLoop(unittest.TestCase):
+    def test_damn_reaches_goals_without_collisions_for_both_weight_pairs(self):
+        worlds = [os.path.join(WORLDS, w) for w in ('slalom.yaml', 'wall_gap.yaml')]
+        for weights in ('oa75', 'oa90'):
+            results = batch(worlds, 'damn', weights)
+            self.assertEqual(len(results), 2, results)
+            for world, r in results.items():
+                self.assertTrue(r['reached_goal'], '%s %s: %s' % (weights, world, r['outcome']))
+                self.assertEqual(r['collisions'], 0, '%s %s' % (weights, world))
