@@ -39,6 +39,7 @@ add_library(damn_behaviors_nodelets
   src/nodelets/vehicle_state.cpp
   src/nodelets/obstacle_avoidance_nodelet.cpp
   src/nodelets/limit_turn_nodelet.cpp
+  src/nodelets/goal_input.cpp
   src/nodelets/goal_seeking_nodelet.cpp
   src/nodelets/road_following_nodelet.cpp
 )

@@ -4,8 +4,6 @@
 // (obstacle_grid.h); D* Lite keeps the cost-to-goal of the current goal up to date
 // incrementally (dstar_lite.h); every cycle each turn option is voted on by the
 // cost-to-goal `lookahead` m along its arc (arc_votes.h). Goals as GoalSeeking's.
-#include <geometry_msgs/PointStamped.h>
-#include <geometry_msgs/PoseStamped.h>
 #include <nav_msgs/OccupancyGrid.h>
 #include <nav_msgs/Path.h>
 #include <pluginlib/class_list_macros.hpp>
@@ -19,7 +17,7 @@
 #include "damn_arbiter/ros_params.h"
 #include "damn_behaviors/behavior.h"
 #include "damn_behaviors/cloud_obstacles.h"
-#include "damn_behaviors/goal_seeking.h"
+#include "damn_behaviors/goal_input.h"
 #include "damn_planners/arc_votes.h"
 #include "damn_planners/dstar_lite.h"
 #include "damn_planners/obstacle_grid.h"
@@ -71,11 +69,8 @@ class DStarBehaviorNodelet : public damn_behaviors::Behavior {
       reportBadInput(s, r);
     });
     cloud_sub_ = nh.subscribe("points", 2, &DStarBehaviorNodelet::onCloud, this);
+    goals_.setup(nh, pnh, cloud_.frame(), &mutex(), [this](const std::string& s, const std::string& r) { reportBadInput(s, r); });
     map_sub_ = nh.subscribe("map", 1, &DStarBehaviorNodelet::onMap, this);
-    goal_sub_ = nh.subscribe("goal", 10, &DStarBehaviorNodelet::onGoal, this);
-    rviz_sub_ = nh.subscribe("move_base_simple/goal", 10, &DStarBehaviorNodelet::onGoal, this);
-    waypoint_sub_ = nh.subscribe("goal/append", 10, &DStarBehaviorNodelet::onWaypoint, this);
-    goals_sub_ = nh.subscribe("goals", 1, &DStarBehaviorNodelet::onGoals, this);
     costmap_pub_ = pnh.advertise<nav_msgs::OccupancyGrid>("costmap", 1, true);
     path_pub_ = pnh.advertise<nav_msgs::Path>("path", 1, true);
   }
@@ -109,40 +104,6 @@ class DStarBehaviorNodelet : public damn_behaviors::Behavior {
     grid_->addObstacles(obstacles);
   }
 
-  bool finite(const geometry_msgs::Point& p) { return std::isfinite(p.x) && std::isfinite(p.y); }
-  bool inFrame(const std::string& frame, const std::string& source) {
-    if (frame.empty() || frame == cloud_.frame()) return true;
-    reportBadInput(source, "frame '" + frame + "' is not " + cloud_.frame());
-    return false;
-  }
-
-  void onGoal(const geometry_msgs::PoseStamped::ConstPtr& msg) {
-    std::lock_guard<std::mutex> lock(mutex());
-    if (!finite(msg->pose.position)) return reportBadInput("goal", "NaN or Inf position");
-    if (!inFrame(msg->header.frame_id, "goal")) return;
-    tracker_.setGoals({{msg->pose.position.x, msg->pose.position.y, 0.0}});
-    active_goal_ = -1;
-  }
-
-  void onGoals(const nav_msgs::Path::ConstPtr& msg) {
-    std::lock_guard<std::mutex> lock(mutex());
-    std::vector<Pose2D> goals;
-    for (const auto& p : msg->poses) {
-      if (!finite(p.pose.position)) return reportBadInput("goals", "NaN or Inf position");
-      goals.push_back({p.pose.position.x, p.pose.position.y, 0.0});
-    }
-    if (!inFrame(msg->header.frame_id, "goals")) return;
-    tracker_.setGoals(goals);
-    active_goal_ = -1;
-  }
-
-  void onWaypoint(const geometry_msgs::PointStamped::ConstPtr& msg) {
-    std::lock_guard<std::mutex> lock(mutex());
-    if (!finite(msg->point)) return reportBadInput("goal/append", "NaN or Inf point");
-    if (!inFrame(msg->header.frame_id, "goal/append")) return;
-    tracker_.append({msg->point.x, msg->point.y, 0.0});
-  }
-
   bool pose(Pose2D* out) {
     try {
       const auto t = cloud_.tf().lookupTransform(cloud_.frame(), cloud_.baseFrame(), ros::Time(0));
@@ -159,10 +120,10 @@ class DStarBehaviorNodelet : public damn_behaviors::Behavior {
   bool vote(const ros::Time& now) override {
     Pose2D p;
     if (!pose(&p)) return false;
-    tracker_.update(p, arrival_radius_);
-    if (!tracker_.hasGoal()) {
+    goals_.tracker().update(p, arrival_radius_);
+    if (!goals_.tracker().hasGoal()) {
       turn_->enabled = false;  // arrived or no goal: no opinion
-      return tracker_.count() > 0;
+      return goals_.tracker().count() > 0;
     }
     const int start = grid_->cellAt(p.x, p.y);
     if (start < 0) {
@@ -170,9 +131,9 @@ class DStarBehaviorNodelet : public damn_behaviors::Behavior {
       return false;
     }
     const auto t0 = std::chrono::steady_clock::now();
-    const int goal_index = static_cast<int>(tracker_.index());
-    if (goal_index != active_goal_ || !planner_->initialized()) {
-      const int goal = grid_->cellAt(tracker_.current().x, tracker_.current().y);
+    const int goal_index = static_cast<int>(goals_.tracker().index());
+    if (goal_index != active_goal_ || goals_.generation() != active_generation_ || !planner_->initialized()) {
+      const int goal = grid_->cellAt(goals_.tracker().current().x, goals_.tracker().current().y);
       if (goal < 0) {
         reportBadInput("goal", "goal outside the planning grid");
         return false;
@@ -180,7 +141,8 @@ class DStarBehaviorNodelet : public damn_behaviors::Behavior {
       grid_->takeChanged();  // a fresh search sees the whole grid as it is
       planner_->reset(start, goal);
       active_goal_ = goal_index;
-      NODELET_INFO("dstar: planning to goal %d at (%.1f, %.1f)", goal_index, tracker_.current().x, tracker_.current().y);
+      active_generation_ = goals_.generation();
+      NODELET_INFO("dstar: planning to goal %d at (%.1f, %.1f)", goal_index, goals_.tracker().current().x, goals_.tracker().current().y);
     }
     planner_->moveStart(start);
     const std::vector<int> changed = grid_->takeChanged();
@@ -245,7 +207,7 @@ class DStarBehaviorNodelet : public damn_behaviors::Behavior {
   }
 
   void diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat) override {
-    stat.addf("goal", "%zu of %zu", tracker_.index(), tracker_.count());
+    stat.addf("goal", "%zu of %zu", goals_.tracker().index(), goals_.tracker().count());
     stat.add("goal reachable", reachable_);
     stat.addf("replan (ms)", "%.2f", replan_ms_);
     stat.addf("replan max (ms)", "%.2f", replan_ms_max_);
@@ -262,10 +224,11 @@ class DStarBehaviorNodelet : public damn_behaviors::Behavior {
   damn_behaviors::CloudObstacles cloud_;
   std::unique_ptr<ObstacleGrid> grid_;
   std::unique_ptr<DStarLite> planner_;
-  damn_behaviors::GoalTracker tracker_;
-  int active_goal_ = -1;
+  damn_behaviors::GoalInput goals_;  // goal, goals, move_base_simple/goal, goal/append, ~goals
+  int active_goal_ = -1;                 // goal index and list generation being planned to
+  std::uint64_t active_generation_ = 0;
   Space* turn_ = nullptr;
-  ros::Subscriber cloud_sub_, map_sub_, goal_sub_, rviz_sub_, waypoint_sub_, goals_sub_;
+  ros::Subscriber cloud_sub_, map_sub_;
   ros::Publisher costmap_pub_, path_pub_;
   ros::Time last_costmap_;
   bool reachable_ = false;
