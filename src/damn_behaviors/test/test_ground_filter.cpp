@@ -37,6 +37,22 @@ TEST(GroundFilter, LocalKeepsOnlyThePost) {
   }
 }
 
+TEST(GroundFilter, LocalToleratesSlopesBelowMaxSlope) {
+  // A 0.4 rise per metre (22 degrees) is ground; a 1 m tall post on it is not.
+  std::vector<Point3> pts;
+  for (float x = 0; x < 20; x += 0.2f)
+    for (float y = -2; y <= 2; y += 0.2f) pts.push_back({x, y, 0.4f * x});
+  for (float z = 4.3f; z <= 5.0f; z += 0.1f) pts.push_back({10.0f, 0.0f, z});
+  GroundFilterParams p;
+  std::vector<Point3> out;
+  obstaclePoints(p, pts, kFlat, &out);
+  ASSERT_FALSE(out.empty());
+  for (const Point3& q : out) EXPECT_NEAR(q.x, 10.0f, 1e-4);
+  p.max_slope = 0.1;  // stricter: the slope itself becomes an obstacle
+  obstaclePoints(p, pts, kFlat, &out);
+  EXPECT_GT(out.size(), 50u);
+}
+
 TEST(GroundFilter, PlaneModelUsesThePlane) {
   GroundFilterParams p;
   p.model = "plane";

@@ -11,6 +11,7 @@ std::string GroundFilterParams::check() const {
   if (model != "band" && model != "plane" && model != "local") return "ground: must be band, plane or local";
   if (!(max_height > min_height)) return "max_height: must be above min_height";
   if (!(cell > 0)) return "ground_cell: must be > 0 m";
+  if (!(max_slope >= 0)) return "max_slope: must be >= 0";
   return "";
 }
 
@@ -28,23 +29,26 @@ void obstaclePoints(const GroundFilterParams& p, const std::vector<Point3>& poin
     for (const Point3& q : points) keep(q, plane[0] * q.x + plane[1] * q.y + plane[2] * q.z + plane[3]);
     return;
   }
-  // local: lowest z per cell, then the minimum over the 3 x 3 neighbourhood.
+  // local: the lowest point per cell; a point's ground is the lowest, over the 3 x 3
+  // neighbourhood, of those points' z plus max_slope times the distance to them.
   auto key = [](std::int64_t ix, std::int64_t iy) { return (ix << 32) ^ (iy & 0xffffffff); };
-  std::unordered_map<std::int64_t, float> lowest;
+  std::unordered_map<std::int64_t, Point3> lowest;
   lowest.reserve(points.size() / 4 + 16);
   for (const Point3& q : points) {
     const std::int64_t k = key(static_cast<std::int64_t>(std::floor(q.x / p.cell)), static_cast<std::int64_t>(std::floor(q.y / p.cell)));
     auto it = lowest.find(k);
-    if (it == lowest.end()) lowest.emplace(k, q.z);
-    else it->second = std::min(it->second, q.z);
+    if (it == lowest.end()) lowest.emplace(k, q);
+    else if (q.z < it->second.z) it->second = q;
   }
   for (const Point3& q : points) {
     const auto ix = static_cast<std::int64_t>(std::floor(q.x / p.cell)), iy = static_cast<std::int64_t>(std::floor(q.y / p.cell));
-    float ground = q.z;
+    double ground = q.z;
     for (std::int64_t dx = -1; dx <= 1; ++dx)
       for (std::int64_t dy = -1; dy <= 1; ++dy) {
         auto it = lowest.find(key(ix + dx, iy + dy));
-        if (it != lowest.end()) ground = std::min(ground, it->second);
+        if (it == lowest.end()) continue;
+        const Point3& m = it->second;
+        ground = std::min(ground, m.z + p.max_slope * std::hypot(q.x - m.x, q.y - m.y));
       }
     keep(q, q.z - ground);
   }

@@ -43,6 +43,7 @@ void CloudObstacles::configure(const ros::NodeHandle& pnh, const std::string& fr
   readParam(pnh, "min_height", &ground_.min_height);
   readParam(pnh, "max_height", &ground_.max_height);
   readParam(pnh, "ground_cell", &ground_.cell);
+  readParam(pnh, "max_slope", &ground_.max_slope);
   readParam(pnh, "max_range", &filter_.max_range);
   readParam(pnh, "voxel", &filter_.voxel);
   readParam(pnh, "ransac_threshold", &filter_.ransac_threshold);
