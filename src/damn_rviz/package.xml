@@ -3,7 +3,8 @@
   <name>damn_rviz</name>
   <version>0.1.0</version>
   <description>
-    rviz plugins for DAMN (the VoteHistogram display of damn_msgs/ArbiterState) and bag
+    rviz plugins for DAMN (the VoteHistogram display of damn_msgs/ArbiterState, the VotesPanel
+    chart with set_weights sliders) and bag
     tools (plot_bag: vote heat-maps and Figure-2 plots from a recorded bag). Keeps Qt and OGRE
     out of the robot-side packages.
   </description>

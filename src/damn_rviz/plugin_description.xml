@@ -5,4 +5,10 @@
       chosen command (Rosenblatt and Thorpe, Figure 2).</description>
     <message_type>damn_msgs/ArbiterState</message_type>
   </class>
+  <class name="damn_rviz/VotesPanel" type="damn_rviz::VotesPanel" base_class_type="rviz::Panel">
+    <description>DAMN votes of one arbiter (damn/&lt;space&gt;/state) as a 2-D chart in the layout of
+      Rosenblatt and Thorpe's Figure 2 (each behavior, combined, smoothed with the chosen command),
+      the mode and weight set, each behavior's age/active state, and weight sliders that call
+      damn/&lt;space&gt;/set_weights.</description>
+  </class>
 </library>

@@ -33,12 +33,23 @@ def stop(proc, timeout=15.0):
             proc.wait()
 
 
-def start_demo(log_path):
-    """Starts launch/figure2.launch and waits for its first turn and speed states."""
+def start_demo(log_path, timeout=30.0):
+    """Starts launch/figure2.launch and waits (up to `timeout` s) for its first turn and speed
+    states. Fails at once, pointing at the log, if the demo exits before its first state."""
     demo = subprocess.Popen(['roslaunch', os.path.join(workspace_root(), 'launch', 'figure2.launch')],
                             stdout=open(log_path, 'w'), stderr=subprocess.STDOUT)
     try:
-        rospy.wait_for_message('damn/turn/state', ArbiterState, timeout=30.0)
+        deadline = time.time() + timeout
+        while True:
+            try:
+                rospy.wait_for_message('damn/turn/state', ArbiterState, timeout=1.0)
+                break
+            except rospy.ROSException:
+                if demo.poll() is not None:
+                    raise RuntimeError('figure2.launch exited (%d) before its first state, see %s'
+                                       % (demo.returncode, log_path))
+                if time.time() > deadline:
+                    raise
         rospy.wait_for_message('damn/speed/state', ArbiterState, timeout=10.0)
     except Exception:
         stop(demo)

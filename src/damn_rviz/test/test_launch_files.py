@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """launch/record.launch records the DAMN topics of the running demo; launch/replay.launch
 plays that bag back with sim time (the states reappear, /clock runs); the rviz configs load
-only display classes that exist."""
+only display and panel classes that exist; figure2.rviz and demo.rviz have the Votes panel."""
 import glob
 import os
 import shutil
@@ -60,6 +60,13 @@ class TestLaunchFiles(unittest.TestCase):
             bag_fixture.stop(play)
         self.assertEqual(play.returncode, 0)
 
+    def test_figure2_and_demo_configs_have_the_votes_panel(self):
+        for name in ('figure2.rviz', 'demo.rviz'):
+            cfg = yaml.safe_load(open(os.path.join(rospkg.RosPack().get_path('damn_rviz'), 'rviz', name)))
+            panels = [p for p in cfg['Panels'] if p['Class'] == 'damn_rviz/VotesPanel']
+            self.assertEqual(len(panels), 1, name)
+            self.assertEqual(panels[0]['Space'], 'turn', name)
+
     def test_rviz_configs_use_existing_displays(self):
         classes = set()
         for p in ('/usr/share/rviz/plugin_description.xml',
@@ -74,6 +81,10 @@ class TestLaunchFiles(unittest.TestCase):
             self.assertTrue(any(d['Class'] == 'damn_rviz/VoteHistogram' for d in displays), c)
             for d in displays:
                 self.assertIn(d['Class'], classes, c)
+            # rviz's own panels are built in (not in its plugin_description.xml)
+            builtin = {'rviz/Displays', 'rviz/Help', 'rviz/Selection', 'rviz/Time', 'rviz/Tool Properties', 'rviz/Views'}
+            for panel in cfg.get('Panels', []):
+                self.assertIn(panel['Class'], classes | builtin, c)
             # every top-level launch file with an rviz config shares its name
             name = os.path.splitext(os.path.basename(c))[0]
             self.assertTrue(os.path.exists(os.path.join(self.launch, name + '.launch')), c)

@@ -7,42 +7,21 @@ Artifacts (test_artifacts/): rviz_vote_histogram.png, rviz_empty.png, rviz.log, 
 import os
 import re
 import shutil
-import subprocess
 import sys
 import time
 import unittest
 
-import numpy as np
-import matplotlib
-matplotlib.use('Agg')
-import matplotlib.image as mpimg
-import rospkg
 import rospy
 import rostest
 from damn_msgs.msg import ArbiterState, BehaviorState
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import bag_fixture  # noqa: E402
+from rviz_fixture import RvizUnderXvfb, changed_fraction, wait_for  # noqa: E402
 
 WIDTH, HEIGHT = 800, 600
 # Histogram region of the 800x600 screenshot: the render view (right of the Displays panel).
 REGION = (slice(int(HEIGHT * 0.12), int(HEIGHT * 0.93)), slice(int(WIDTH * 0.47), int(WIDTH * 0.97)))
-
-
-def free_display():
-    for n in range(90, 140):
-        if not os.path.exists('/tmp/.X11-unix/X%d' % n) and not os.path.exists('/tmp/.X%d-lock' % n):
-            return n
-    raise RuntimeError('no free X display number')
-
-
-def wait_for(pred, timeout, what):
-    deadline = time.time() + timeout
-    while time.time() < deadline:
-        if pred():
-            return
-        time.sleep(0.2)
-    raise AssertionError('timed out after %gs waiting for %s' % (timeout, what))
 
 
 class TestRvizScreenshot(unittest.TestCase):
@@ -53,48 +32,32 @@ class TestRvizScreenshot(unittest.TestCase):
         cls.tmp = os.path.join(cls.art, 'rviz_test')
         shutil.rmtree(cls.tmp, ignore_errors=True)
         os.makedirs(cls.tmp)
-        cls.procs = []
         cls.bag = bag_fixture.record_demo_bag(os.path.join(cls.tmp, 'demo.bag'), seconds=3.0)
         # No tf at all: the states (frame_id "" -> Frame property base_link) are in the fixed frame.
-        cls.display = free_display()
-        cls.env = dict(os.environ, DISPLAY=':%d' % cls.display, LIBGL_ALWAYS_SOFTWARE='1')
-        cls.xvfb = cls.start(['Xvfb', ':%d' % cls.display, '-screen', '0', '%dx%dx24' % (WIDTH, HEIGHT), '-nolisten', 'tcp'],
-                             'xvfb.log')
-        wait_for(lambda: os.path.exists('/tmp/.X11-unix/X%d' % cls.display), 10, 'Xvfb')
-        cls.rviz_log = os.path.join(cls.tmp, 'rviz.log')
         config = os.path.join(os.path.dirname(os.path.abspath(__file__)), 'vote_histogram_test.rviz')
-        cls.rviz = cls.start(['stdbuf', '-oL', '-eL', 'rviz', '-d', config], 'rviz.log')
+        cls.x = RvizUnderXvfb(cls.tmp, config, WIDTH, HEIGHT)
+        cls.rviz_log = cls.x.rviz_log
         cls.bad_pub = rospy.Publisher('test/bad_state', ArbiterState, queue_size=1, latch=True)
 
     @classmethod
     def start(cls, cmd, log):
-        p = subprocess.Popen(cmd, env=cls.env if hasattr(cls, 'env') else None,
-                             stdout=open(os.path.join(cls.tmp, log), 'w'), stderr=subprocess.STDOUT)
-        cls.procs.append(p)
-        return p
+        return cls.x.start(cmd, log)
 
     @classmethod
     def tearDownClass(cls):
-        for p in reversed(cls.procs):
-            bag_fixture.stop(p, timeout=10)
+        cls.x.stop()
         for name in ('rviz_vote_histogram.png', 'rviz_empty.png'):
             if os.path.exists(os.path.join(cls.tmp, name)):
                 shutil.copy(os.path.join(cls.tmp, name), os.path.join(cls.art, name))
 
     def log(self):
-        with open(self.rviz_log) as f:
-            return f.read()
+        return self.x.log()
 
     def screenshot(self, name):
-        path = os.path.join(self.tmp, name)
-        subprocess.run(['import', '-display', ':%d' % self.display, '-window', 'root', path], check=True, timeout=20)
-        img = mpimg.imread(path)[:, :, :3]
-        self.assertEqual(img.shape[:2], (HEIGHT, WIDTH))
-        return img
+        return self.x.screenshot(name)
 
     def changed_fraction(self, a, b):
-        d = np.abs(a[REGION] - b[REGION]).max(axis=2)
-        return float((d > 0.1).mean())
+        return changed_fraction(a, b, REGION)
 
     def test_histogram(self):
         # The plugin loaded (rviz would log "failed to load" and show a FailedDisplay).
@@ -102,15 +65,7 @@ class TestRvizScreenshot(unittest.TestCase):
         wait_for(lambda: "VoteHistogram 'Turn votes' status Topic Ok" in self.log(), 10, 'Topic Ok')
         self.assertNotIn('failed to load', self.log())
         # Empty scene: the grid only. Wait until two screenshots agree (rviz has drawn).
-        prev = self.screenshot('rviz_empty.png')
-        def settled():
-            nonlocal prev
-            cur = self.screenshot('rviz_empty.png')
-            same = self.changed_fraction(prev, cur) == 0.0 and cur[REGION].std() > 0.01
-            prev = cur
-            return same
-        wait_for(settled, 30, 'rviz to draw the empty scene')
-        empty = prev
+        empty = self.x.settled_screenshot('rviz_empty.png', REGION)
         self.assertNotIn("'Turn votes' status Message", self.log())
 
         play = self.start(['rosbag', 'play', '-q', '--loop', self.bag], 'play.log')

@@ -1,0 +1,188 @@
+#include "damn_rviz/votes_chart.h"
+
+#include <QPainter>
+#include <QPainterPath>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+namespace damn_rviz {
+
+namespace {
+
+QColor toQColor(const Color& c, double alpha = 1.0) {
+  return QColor::fromRgbF(c.r, c.g, c.b, std::max(0.0, std::min(1.0, c.a * alpha)));
+}
+
+QString number(double v) { return QString::number(v, 'g', 3); }
+
+struct Row {
+  QString title;
+  const std::vector<double>* values;
+  QColor color;
+  bool faded;
+  int marker;          // option to mark with a triangle (desired / best), -1 = none
+  bool command;        // draw the chosen command
+  bool vetoes;         // shade vetoed options
+};
+
+}  // namespace
+
+VotesChart::VotesChart(QWidget* parent) : QWidget(parent), placeholder_("no data") {
+  setAttribute(Qt::WA_OpaquePaintEvent);
+  setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Expanding);
+}
+
+bool VotesChart::setData(const VotesChartData& data, const VotesChartSettings& settings) {
+  if (!checkChartData(data).empty()) {
+    clear("invalid data");
+    return false;
+  }
+  data_ = data;
+  settings_ = settings;
+  has_data_ = true;
+  update();
+  return true;
+}
+
+void VotesChart::clear(const QString& text) {
+  has_data_ = false;
+  data_ = VotesChartData();
+  placeholder_ = text;
+  update();
+}
+
+void VotesChart::paintEvent(QPaintEvent*) {
+  const auto t0 = std::chrono::steady_clock::now();
+  QPainter p(this);
+  p.fillRect(rect(), QColor(252, 252, 252));
+  const QFontMetrics fm = p.fontMetrics();
+  if (!has_data_) {
+    p.setPen(QColor(120, 120, 120));
+    p.drawText(rect(), Qt::AlignCenter, placeholder_);
+    return;
+  }
+  p.setRenderHint(QPainter::Antialiasing, true);
+  const VotesChartData& d = data_;
+  const std::size_t n = d.combined.size();
+
+  std::vector<Row> rows;
+  for (std::size_t i = 0; i < d.behaviors.size(); ++i) {
+    const ChartBehavior& b = d.behaviors[i];
+    // The behavior's desired command: its best option, if it has a preference at all.
+    const auto mm = std::minmax_element(b.votes.begin(), b.votes.end());
+    const int desired = *mm.second > *mm.first ? argMax(b.votes) : -1;
+    QString t = QString("%1  w %2").arg(QString::fromStdString(b.name)).arg(b.weight, 0, 'f', 2);
+    if (desired >= 0) t += QString("  wants %1").arg(number(optionValue(d, desired)));
+    t += QString("  (%1)").arg(QString::fromStdString(behaviorStateText(b)));
+    rows.push_back(Row{t, &b.votes, toQColor(seriesColor(i)), !b.active, desired, false, false});
+  }
+  const int best = argMax(d.combined);
+  rows.push_back(Row{QString("combined (%1)").arg(QString::fromStdString(d.mode)), &d.combined,
+                     toQColor(settings_.combined_color), false, best, false, true});
+  QString st = "smoothed";
+  if (d.valid)
+    st += QString("  command %1 %2 (peak option %3)").arg(number(d.command), QString::fromStdString(d.unit),
+                                                          number(optionValue(d, d.peak_index)));
+  else
+    st += QString("  no valid command: %1").arg(QString::fromStdString(d.reason));
+  rows.push_back(Row{st, &d.smoothed, toQColor(settings_.smoothed_color), false, -1, true, true});
+
+  const int margin = 6;
+  const int axis_h = fm.height() + 8;
+  const double left = margin + fm.horizontalAdvance("-1") + 4;
+  const double width = std::max(10.0, this->width() - left - margin);
+  const double top = margin;
+  const double row_h = std::max(12.0, (height() - top - axis_h) / static_cast<double>(rows.size()));
+  const double spacing = width / static_cast<double>(n - 1);
+  auto x_of = [&](double v) { return chartX(settings_, d.min, d.max, v, left, width); };
+  auto x_opt = [&](std::size_t i) { return x_of(optionValue(d, i)); };
+
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    const Row& row = rows[r];
+    const double y0 = top + r * row_h;
+    const double plot_top = y0 + fm.height() + 2;
+    const double plot_h = std::max(4.0, y0 + row_h - 4 - plot_top);
+    auto y_of = [&](double v) { return plot_top + (1.0 - std::max(-1.0, std::min(1.0, v))) / 2.0 * plot_h; };
+    const double zero = y_of(0.0);
+    // Frame, vote scale -1..1, zero line.
+    p.setPen(QPen(QColor(200, 200, 200), 1));
+    p.setBrush(Qt::NoBrush);
+    p.drawRect(QRectF(left, plot_top, width, plot_h));
+    p.setPen(QPen(QColor(150, 150, 150), 1, Qt::DashLine));
+    p.drawLine(QPointF(left, zero), QPointF(left + width, zero));
+    p.setPen(QColor(110, 110, 110));
+    p.drawText(QRectF(margin, plot_top - fm.height() / 2.0, left - margin - 2, fm.height()), Qt::AlignRight, "1");
+    p.drawText(QRectF(margin, plot_top + plot_h - fm.height() / 2.0, left - margin - 2, fm.height()),
+               Qt::AlignRight, "-1");
+    // Vetoed options.
+    if (row.vetoes && !d.vetoed.empty()) {
+      for (std::size_t i = 0; i < n; ++i)
+        if (d.vetoed[i])
+          p.fillRect(QRectF(x_opt(i) - spacing / 2, plot_top, spacing, plot_h), QColor(0, 0, 0, 60));
+    }
+    // The curve, filled to zero.
+    const QColor c = row.faded ? QColor(row.color.red(), row.color.green(), row.color.blue(), 90) : row.color;
+    QPainterPath curve;
+    curve.moveTo(x_opt(0), zero);
+    for (std::size_t i = 0; i < n; ++i) curve.lineTo(x_opt(i), y_of((*row.values)[i]));
+    curve.lineTo(x_opt(n - 1), zero);
+    QColor fill = c;
+    fill.setAlpha(c.alpha() / 3);
+    p.fillPath(curve, fill);
+    QPolygonF line;
+    for (std::size_t i = 0; i < n; ++i) line << QPointF(x_opt(i), y_of((*row.values)[i]));
+    p.setPen(QPen(c, 1.6));
+    p.drawPolyline(line);
+    // Desired / best option: a triangle on the row's bottom edge.
+    if (row.marker >= 0) {
+      const double x = x_opt(row.marker), yb = plot_top + plot_h;
+      QPolygonF tri;
+      tri << QPointF(x, yb - 7) << QPointF(x - 4, yb) << QPointF(x + 4, yb);
+      p.setPen(Qt::NoPen);
+      p.setBrush(c.darker(140));
+      p.drawPolygon(tri);
+    }
+    // The chosen command (interpolated) and the peak option.
+    if (row.command && d.valid) {
+      const double x = x_of(d.command);
+      p.setPen(QPen(toQColor(settings_.command_color), 2));
+      p.drawLine(QPointF(x, plot_top), QPointF(x, plot_top + plot_h));
+      p.setBrush(toQColor(settings_.command_color));
+      p.setPen(Qt::NoPen);
+      p.drawEllipse(QPointF(x_opt(d.peak_index), y_of(d.smoothed[d.peak_index])), 3, 3);
+    }
+    p.setPen(row.faded ? QColor(140, 140, 140) : QColor(20, 20, 20));
+    p.drawText(QRectF(left + 2, y0, width - 4, fm.height()), Qt::AlignLeft | Qt::AlignVCenter,
+               fm.elidedText(row.title, Qt::ElideRight, static_cast<int>(width - 4)));
+  }
+
+  // Command axis: ends, centre and 0.
+  const double ay = top + rows.size() * row_h;
+  p.setPen(QColor(60, 60, 60));
+  p.drawLine(QPointF(left, ay), QPointF(left + width, ay));
+  std::vector<double> ticks{d.min, d.max, (d.min + d.max) / 2};
+  if (d.min < 0 && d.max > 0) ticks.push_back(0.0);
+  for (double v : ticks) {
+    const double x = x_of(v);
+    p.drawLine(QPointF(x, ay), QPointF(x, ay + 3));
+    QString label = number(v);
+    if (d.space == "turn" && v == d.max) label += " left";
+    if (d.space == "turn" && v == d.min) label += " right";
+    const double w = fm.horizontalAdvance(label);
+    const double lx = std::max(0.0, std::min(x - w / 2, this->width() - w - 1.0));
+    p.drawText(QPointF(lx, ay + 4 + fm.ascent()), label);
+  }
+  if (!d.unit.empty()) {
+    const QString u = QString::fromStdString(d.space + " " + d.unit);
+    p.drawText(QPointF(left + width / 4 - fm.horizontalAdvance(u) / 2.0, ay + 4 + fm.ascent()), u);
+  }
+
+  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  ++paints_;
+  paint_sum_ms_ += ms;
+  paint_max_ms_ = std::max(paint_max_ms_, ms);
+}
+
+}  // namespace damn_rviz
