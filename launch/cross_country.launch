@@ -11,7 +11,7 @@
   <arg name="result" default="" doc="result YAML ('' = print only)"/>
   <arg name="timeout" default="180" doc="s of sim time"/>
   <arg name="real_time_factor" default="1.0" doc="sim speed (4 works; 0 = as fast as possible does not)"/>
-  <arg name="rviz" default="false" doc="also start rviz with src/damn_rviz/rviz/demo.rviz (add /dstar/costmap and /dstar/path)"/>
+  <arg name="rviz" default="false" doc="also start rviz with src/damn_rviz/rviz/cross_country.rviz"/>
   <include file="$(dirname)/scenario.launch">
     <arg name="world" value="$(arg world)"/>
     <arg name="driver" value="damn"/>
@@ -24,5 +24,5 @@
     <arg name="extra_launch" value="$(find damn_planners)/launch/dstar.launch"/>
     <arg name="output" value="screen"/>
   </include>
-  <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find damn_rviz)/rviz/demo.rviz"/>
+  <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find damn_rviz)/rviz/cross_country.rviz"/>
 </launch>

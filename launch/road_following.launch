@@ -10,6 +10,7 @@
   <arg name="timeout" default="240"/>
   <arg name="real_time_factor" default="1.0"/>
   <arg name="manager" default="damn_manager"/>
+  <arg name="rviz" default="false" doc="also start rviz with src/damn_rviz/rviz/road_following.rviz"/>
   <include file="$(dirname)/scenario.launch">
     <arg name="world" value="$(arg world)"/>
     <arg name="driver" value="damn"/>
@@ -24,4 +25,5 @@
   <node pkg="damn_sim" type="road_detector" name="road_detector"/>
   <node pkg="nodelet" type="nodelet" name="road_following" args="load damn_behaviors/RoadFollowing $(arg manager)" required="true"/>
   <node pkg="damn_behaviors" type="annotated_map" name="annotated_map"/>
+  <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find damn_rviz)/rviz/road_following.rviz"/>
 </launch>

@@ -8,6 +8,7 @@
   <arg name="result" default=""/>
   <arg name="timeout" default="600"/>
   <arg name="real_time_factor" default="1.0"/>
+  <arg name="rviz" default="false" doc="also start rviz with src/damn_rviz/rviz/teleop.rviz"/>
   <include file="$(dirname)/scenario.launch">
     <arg name="world" value="$(arg world)"/>
     <arg name="driver" value="damn"/>
@@ -19,4 +20,5 @@
     <arg name="output" value="screen"/>
   </include>
   <node pkg="damn_behaviors" type="teleoperation" name="teleoperation" output="screen"/>
+  <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find damn_rviz)/rviz/teleop.rviz"/>
 </launch>
