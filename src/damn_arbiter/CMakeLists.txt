@@ -6,7 +6,7 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra)
 
 find_package(catkin REQUIRED COMPONENTS
-  damn_msgs diagnostic_updater dynamic_reconfigure geometry_msgs nodelet pluginlib roscpp std_msgs std_srvs)
+  damn_msgs diagnostic_updater dynamic_reconfigure geometry_msgs nodelet pluginlib roscpp sensor_msgs std_msgs std_srvs tf2 tf2_ros)
 
 catkin_python_setup()
 generate_dynamic_reconfigure_options(cfg/Arbiter.cfg)
@@ -14,7 +14,7 @@ generate_dynamic_reconfigure_options(cfg/Arbiter.cfg)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES damn_arbiter_core damn_arbiter_nodelets
-  CATKIN_DEPENDS damn_msgs diagnostic_updater dynamic_reconfigure geometry_msgs nodelet roscpp std_msgs std_srvs
+  CATKIN_DEPENDS damn_msgs diagnostic_updater dynamic_reconfigure geometry_msgs nodelet roscpp sensor_msgs std_msgs std_srvs tf2 tf2_ros
 )
 
 # The arbitration algorithms: plain C++, no ROS types.
@@ -40,6 +40,7 @@ set_target_properties(damn_arbiter_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 add_library(damn_arbiter_nodelets
   src/nodelets/arbiter_nodelet.cpp
   src/nodelets/command_mux_nodelet.cpp
+  src/nodelets/field_of_regard_nodelet.cpp
   src/nodelets/ros_params.cpp
 )
 target_include_directories(damn_arbiter_nodelets PUBLIC include ${catkin_INCLUDE_DIRS})
@@ -72,6 +73,7 @@ if(CATKIN_ENABLE_TESTING)
 
   add_rostest(test/arbiter.test)
   add_rostest(test/bad_config.test)
+  add_rostest(test/field_of_regard.test)
 
   # Benchmarks are built with the tests and run by `make bench` (bench/run.sh), not by `make test`.
   find_package(benchmark QUIET)
@@ -79,6 +81,9 @@ if(CATKIN_ENABLE_TESTING)
     add_executable(bench_fusion bench/bench_fusion.cpp)
     target_link_libraries(bench_fusion damn_arbiter_core benchmark::benchmark)
     add_dependencies(tests bench_fusion)
+    add_executable(bench_field_of_regard bench/bench_field_of_regard.cpp)
+    target_link_libraries(bench_field_of_regard damn_arbiter_core benchmark::benchmark)
+    add_dependencies(tests bench_field_of_regard)
   endif()
   add_executable(bench_latency bench/bench_latency.cpp)
   target_link_libraries(bench_latency ${catkin_LIBRARIES})

@@ -5,7 +5,7 @@
   <description>
     DAMN command arbiters: a plain C++ core (command spaces, resampling, weighted vote fusion,
     Gaussian smoothing, parabolic peak interpolation, priority and average baselines) and
-    nodelets that host it (Arbiter, CommandMux), a mode manager and tools.
+    nodelets that host it (Arbiter, CommandMux, FieldOfRegardArbiter), a mode manager and tools.
   </description>
   <maintainer email="maintainers@damn-navigation.org">DAMN maintainers</maintainer>
   <license>BSD-3-Clause</license>
@@ -19,8 +19,11 @@
   <depend>nodelet</depend>
   <depend>pluginlib</depend>
   <depend>roscpp</depend>
+  <depend>sensor_msgs</depend>  <!-- FieldOfRegardArbiter: pan_tilt/command -->
   <depend>std_msgs</depend>
   <depend>std_srvs</depend>
+  <depend>tf2</depend>
+  <depend>tf2_ros</depend>
   <depend>rosbag</depend>  <!-- tools/replay_bag -->
   <exec_depend>diagnostic_msgs</exec_depend>
   <exec_depend>rospy</exec_depend>

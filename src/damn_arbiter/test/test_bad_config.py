@@ -67,6 +67,23 @@ class TestBadConfig(unittest.TestCase):
             self.assertNotEqual(rc, 0, '%s: nodelet kept running or exited 0:\n%s' % (case, out))
             self.assertIn(param + ':', out, '%s: message does not name %s:\n%s' % (case, param, out))
 
+    def test_bad_field_of_regard_parameters_fail_by_name(self):
+        good = {'behaviors': {'goal': {'weight': 1.0}}}
+        for case, override, param in [
+                ('for_tilt_past_nadir', {'tilt_max': 1.5}, '~tilt_max'),
+                ('for_pan_range', {'pan_min': 1.0, 'pan_max': 0.5}, '~pan_min'),
+                ('for_h_fov_type', {'h_fov': 'wide'}, '~h_fov'),
+                ('for_mount_height', {'mount_height': -1.0}, '~mount_height'),
+                ('for_map_too_small', {'map_size': 5.0}, '~map_size'),
+                ('for_decay', {'vote_decay': 0.0}, '~vote_decay'),
+                ('for_unknown_key', {'behaviors': {'goal': {'weight': 1.0, 'safety': True}}}, '~behaviors/goal/safety'),
+                ('for_no_behaviors', {'behaviors': None}, '~behaviors')]:
+            params = dict(good)
+            params.update(override)
+            rc, out = self.run_arbiter('bad_' + case, params, 'damn_arbiter/FieldOfRegardArbiter')
+            self.assertNotEqual(rc, 0, '%s: nodelet kept running or exited 0:\n%s' % (case, out))
+            self.assertIn(param + ':', out, '%s: message does not name %s:\n%s' % (case, param, out))
+
 
 if __name__ == '__main__':
     rostest.rosrun('damn_arbiter', 'bad_config', TestBadConfig)

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "damn_arbiter/arbiter_params.h"
+#include "damn_arbiter/field_of_regard_params.h"
 
 namespace damn_arbiter {
 
@@ -32,5 +33,9 @@ struct CommandMuxParams {
   std::string frame_id = "base_link"; // header.frame_id of damn/command
 };
 CommandMuxParams loadCommandMuxParams(const ros::NodeHandle& pnh);
+
+// The field-of-regard arbiter: every FieldOfRegardParams field under its own name (~pan_min,
+// ~h_fov, ~mount_height, ~map_size, ...), ~behaviors/<name>/{weight, veto}.
+FieldOfRegardParams loadFieldOfRegardParams(const ros::NodeHandle& pnh);
 
 }  // namespace damn_arbiter

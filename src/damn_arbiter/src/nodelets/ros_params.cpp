@@ -109,4 +109,55 @@ CommandMuxParams loadCommandMuxParams(const ros::NodeHandle& pnh) {
   return p;
 }
 
+FieldOfRegardParams loadFieldOfRegardParams(const ros::NodeHandle& pnh) {
+  FieldOfRegardParams p;
+  readParam(pnh, "pan_min", &p.pan_min);
+  readParam(pnh, "pan_max", &p.pan_max);
+  readParam(pnh, "pan_count", &p.pan_count);
+  readParam(pnh, "tilt_min", &p.tilt_min);
+  readParam(pnh, "tilt_max", &p.tilt_max);
+  readParam(pnh, "tilt_count", &p.tilt_count);
+  readParam(pnh, "mount_x", &p.camera.mount_x);
+  readParam(pnh, "mount_y", &p.camera.mount_y);
+  readParam(pnh, "mount_height", &p.camera.mount_height);
+  readParam(pnh, "h_fov", &p.camera.h_fov);
+  readParam(pnh, "v_fov", &p.camera.v_fov);
+  readParam(pnh, "max_range", &p.camera.max_range);
+  readParam(pnh, "map_resolution", &p.map_resolution);
+  readParam(pnh, "map_size", &p.map_size);
+  readParam(pnh, "sample_spacing", &p.sample_spacing);
+  readParam(pnh, "vote_decay", &p.vote_decay);
+  readParam(pnh, "max_vote_age", &p.max_vote_age);
+  readParam(pnh, "vote_timeout", &p.vote_timeout);
+  readParam(pnh, "smoothing_sigma_pan", &p.smoothing_sigma_pan);
+  readParam(pnh, "smoothing_sigma_tilt", &p.smoothing_sigma_tilt);
+  readParam(pnh, "rate", &p.rate);
+  readParam(pnh, "fallback_pan", &p.fallback_pan);
+  readParam(pnh, "fallback_tilt", &p.fallback_tilt);
+  readParam(pnh, "odom_frame", &p.odom_frame);
+  readParam(pnh, "base_frame", &p.base_frame);
+  readParam(pnh, "pan_joint", &p.pan_joint);
+  readParam(pnh, "tilt_joint", &p.tilt_joint);
+
+  XmlRpc::XmlRpcValue behaviors;
+  if (!pnh.getParam("behaviors", behaviors)) failParam("behaviors", "missing: list the behaviors allowed to vote");
+  if (behaviors.getType() != XmlRpc::XmlRpcValue::TypeStruct)
+    failParam("behaviors", "must be a map of behavior name to {weight, veto}");
+  for (auto& entry : behaviors) {
+    const std::string base = "behaviors/" + entry.first;
+    if (entry.second.getType() != XmlRpc::XmlRpcValue::TypeStruct) failParam(base, "must be a map with a weight");
+    for (auto& field : entry.second)
+      if (field.first != "weight" && field.first != "veto")
+        failParam(base + "/" + field.first, "unknown key (expected weight, veto)");
+    if (!entry.second.hasMember("weight")) failParam(base + "/weight", "missing");
+    BehaviorParams b;
+    b.name = entry.first;
+    readParam(pnh, base + "/weight", &b.weight);
+    readParam(pnh, base + "/veto", &b.veto);
+    p.behaviors.push_back(b);
+  }
+  checkOrFail(p.check());
+  return p;
+}
+
 }  // namespace damn_arbiter
