@@ -1,0 +1,10 @@
+<launch>
+  <!-- The field-of-regard arbiter (damn_arbiter/FieldOfRegardArbiter) in a nodelet manager. -->
+  <arg name="config" default="$(find damn_arbiter)/config/field_of_regard.yaml" doc="YAML with a field_of_regard section"/>
+  <arg name="manager" default="damn_manager" doc="nodelet manager name"/>
+  <arg name="start_manager" default="true" doc="false: load into an existing manager"/>
+
+  <node if="$(arg start_manager)" pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager" output="screen" required="true"/>
+  <rosparam command="load" file="$(arg config)"/>
+  <node pkg="nodelet" type="nodelet" name="field_of_regard" args="load damn_arbiter/FieldOfRegardArbiter $(arg manager)" output="screen" required="true"/>
+</launch>
