@@ -56,6 +56,7 @@ install(DIRECTORY include/damn_sim/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINA
 install(DIRECTORY launch worlds DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 catkin_install_python(PROGRAMS
   scripts/scripted_driver scripts/scenario_runner scripts/generate_world scripts/run_batch scripts/world_goals scripts/road_detector
+  scripts/pan_tilt_unit
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
@@ -67,6 +68,8 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_lidar test/test_lidar.cpp WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/test)
   target_link_libraries(test_lidar damn_sim_core)
   catkin_add_nosetests(test/test_python.py)
+  catkin_add_nosetests(test/test_pan_tilt.py)
+  add_rostest(test/pan_tilt.test)
 
   add_executable(test_sim_ros test/test_sim_ros.cpp)
   target_link_libraries(test_sim_ros ${catkin_LIBRARIES} ${GTEST_LIBRARIES})
