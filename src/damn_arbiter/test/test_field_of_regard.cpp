@@ -262,6 +262,28 @@ TEST(FieldOfRegard, InterpolatesSmoothedGaussianAndKeepsEdges) {
   EXPECT_NEAR(e.tilt, 0.4, 0.02);
 }
 
+TEST(FieldOfRegard, VetoBehaviorForbidsOptions) {
+  // goal wants pan 0.5; a veto behavior votes -1 on every pan > 0.2: the best allowed is 0.2.
+  FieldOfRegardParams p = forParams();
+  p.smoothing_sigma_pan = p.smoothing_sigma_tilt = 0.0;
+  p.behaviors[1].veto = true;
+  FieldOfRegard f(p);
+  PanTiltBallot want{"goal", 0.0, 0.0, {p.pan_min, p.pan_max, p.pan_count}, {p.tilt_min, p.tilt_max, p.tilt_count}, {}};
+  PanTiltBallot veto = want;
+  veto.behavior = "obstacles";
+  for (std::size_t i = 0; i < f.space().size(); ++i) {
+    const double pan = f.space().value(i, 0), tilt = f.space().value(i, 1);
+    want.votes.push_back(static_cast<float>(std::exp(-((pan - 0.5) * (pan - 0.5) + (tilt - 0.55) * (tilt - 0.55)) / 0.1)));
+    veto.votes.push_back(pan > 0.2 + 1e-9 ? -1.0f : 0.0f);
+  }
+  ASSERT_EQ(f.submitPanTilt(want, 0.0), ForReject::kNone);
+  ASSERT_EQ(f.submitPanTilt(veto, 0.0), ForReject::kNone);
+  const ForResult& r = f.arbitrate(0.0);
+  ASSERT_TRUE(r.valid);
+  EXPECT_NEAR(r.pan, 0.2, 1e-9);  // on the last allowed option, not refined towards the vetoed one
+  EXPECT_NEAR(r.tilt, 0.55, 0.01);
+}
+
 TEST(FieldOfRegard, InvalidWithoutVotesAndAfterDirectVotesExpire) {
   FieldOfRegardParams p = forParams();
   FieldOfRegard f(p);

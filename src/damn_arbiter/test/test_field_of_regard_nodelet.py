@@ -209,6 +209,21 @@ class TestFieldOfRegard(unittest.TestCase):
         self.assertEqual(keys.get('rejected unknown_behavior nobody'), '1')
         self.assertIn('compute mean (us)', keys)
 
+    def test_5_cell_patch_is_looked_at(self):
+        self.reset()
+        self.move(0.0, 0.0, 0.0)
+        # A 4 x 4 patch of 0.5 m cells centred near odom (2.75, -3.75): bearing about -0.94 rad.
+        m = GroundVotes(behavior='goal', clear=True, patch_resolution=0.5, patch_width=4, patch_height=4,
+                        patch_votes=[1.0] * 16)
+        m.patch_origin.x, m.patch_origin.y = 2.0, -4.5
+        m.header.stamp = rospy.Time.now()
+        m.header.frame_id = 'odom'
+        self.ground.publish(m)
+        bearing = math.atan2(-3.75, 2.75)
+        s = self.wait_for(lambda s: s.valid and abs(s.pan - bearing) < H_FOV / 2 and
+                          inside(s.chosen_footprint.points, 2.75, -3.75), what='look at the patch')
+        self.assertTrue(self.behavior(s, 'goal').active)
+
 
 if __name__ == '__main__':
     rostest.rosrun('damn_arbiter', 'field_of_regard_nodelet', TestFieldOfRegard)
