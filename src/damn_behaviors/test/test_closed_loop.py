@@ -32,7 +32,7 @@ def batch(worlds, mode, weights=''):
 
 class TestClosedLoop(unittest.TestCase):
     def test_damn_reaches_goals_without_collisions_for_both_weight_pairs(self):
-        worlds = [os.path.join(WORLDS, w) for w in ('slalom.yaml', 'wall_gap.yaml')]
+        worlds = [os.path.join(WORLDS, w) for w in ('slalom.yaml', 'winding_road.yaml')]
         for weights in ('oa75', 'oa90'):
             results = batch(worlds, 'damn', weights)
             self.assertEqual(len(results), 2, results)
