@@ -20,7 +20,8 @@ echo "command: sim_bench worlds/slalom.yaml $seconds   (target: >= 20x real time
 "$bin" "$pkg/worlds/slalom.yaml" "$seconds"
 
 # The ROS node itself (serialising clouds, tf, odom): sim_node with real_time_factor 0 in the
-# slalom world, its /clock against the wall clock over 15 s, with and without the lidar.
+# slalom world, its /clock against the wall clock over 15 s, with and without the lidar
+# (the node skips the sweeps while nobody subscribes to lidar/points: the probe subscribes).
 port=$(/usr/bin/python3 -c 'import socket; s=socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')
 export ROS_MASTER_URI=http://127.0.0.1:$port ROS_HOME=$(mktemp -d)
 roscore -p "$port" >"$ROS_HOME/roscore.log" 2>&1 &
@@ -32,10 +33,15 @@ echo "|---|---|"
 for lidar in false true; do
   roslaunch -p "$port" damn_sim sim.launch world:="$pkg/worlds/slalom.yaml" real_time_factor:=0 lidar:=$lidar output:=log >"$ROS_HOME/sim_$lidar.log" 2>&1 &
   node=$!
-  rtf=$(/usr/bin/python3 - <<'PY'
-import time, rospy
+  rtf=$(LIDAR=$lidar /usr/bin/python3 - <<'PY'
+import os, time, rospy
 from rosgraph_msgs.msg import Clock
+from sensor_msgs.msg import PointCloud2
 rospy.init_node('rtf_probe', anonymous=True, disable_signals=True)
+clouds = []
+if os.environ['LIDAR'] == 'true':
+    rospy.Subscriber('lidar/points', PointCloud2, lambda m: clouds.append(1), queue_size=1)
+    rospy.wait_for_message('lidar/points', PointCloud2, timeout=30)
 first = rospy.wait_for_message('/clock', Clock, timeout=30).clock.to_sec()
 t0 = time.time()
 time.sleep(15)
