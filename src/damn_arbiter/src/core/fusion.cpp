@@ -68,10 +68,11 @@ void Fusion::fuse(const std::vector<Contribution>& inputs, ArbitrationMode mode,
       if (v[i] <= kVetoThreshold) out->vetoed[i] = 1;
   }
 
-  const Contribution* top = nullptr;  // priority mode: the highest-weight behavior
-  for (const Contribution& c : inputs)
-    if (c.weight > 0.0 && (!top || c.weight > top->weight)) top = &c;
   if (mode == ArbitrationMode::kPriority) {
+    // What is shown as `combined`: the highest-weight behavior's votes (first of equals).
+    const Contribution* top = nullptr;
+    for (const Contribution& c : inputs)
+      if (c.weight > 0.0 && (!top || c.weight > top->weight)) top = &c;
     if (top) std::copy(top->votes->begin(), top->votes->end(), out->combined.begin());
     else std::fill(out->combined.begin(), out->combined.end(), 0.0);
   } else {
