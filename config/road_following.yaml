@@ -12,6 +12,7 @@ turn_arbiter:
   behaviors:
     obstacle_avoidance: {weight: 0.75, veto: true, safety: true}
     limit_turn: {weight: 0.1, veto: true, safety: true}
+    geofence: {weight: 0.25, veto: true}
     goal_seeking: {weight: 0.25}
     teleoperation: {weight: 0.25}
     road_following: {weight: 0.5}

@@ -11,6 +11,7 @@ turn_arbiter:
   behaviors:
     obstacle_avoidance: {weight: 0.75, veto: true, safety: true}
     limit_turn: {weight: 0.1, veto: true, safety: true}
+    geofence: {weight: 0.25, veto: true}
     teleoperation: {weight: 0.25}
 speed_arbiter:
   space: speed

@@ -4,17 +4,17 @@
        obstacle_avoidance, limit_turn, goal_seeking, mode_manager). -->
   <arg name="manager" default="damn_manager" doc="nodelet manager to load into"/>
   <arg name="points" default="lidar/points" doc="PointCloud2 topic for obstacle avoidance"/>
-  <arg name="goal_seeking" default="true" doc="start goal seeking (and world_goals, goals from the world file)"/>
+  <arg name="goal_seeking" default="true" doc="start goal seeking (world_goals publishes the world file's goals and extent)"/>
   <arg name="weights" default="" doc="mode_manager weight set applied at start ('' = the config's weights)"/>
+  <arg name="geofence" default="true" doc="start the geofence (the world's extent from world_goals)"/>
 
   <node pkg="nodelet" type="nodelet" name="obstacle_avoidance" args="load damn_behaviors/ObstacleAvoidance $(arg manager)" required="true">
     <remap from="points" to="$(arg points)"/>
   </node>
+  <node if="$(arg geofence)" pkg="nodelet" type="nodelet" name="geofence" args="load damn_behaviors/Geofence $(arg manager)" required="true"/>
   <node pkg="nodelet" type="nodelet" name="limit_turn" args="load damn_behaviors/LimitTurn $(arg manager)" required="true"/>
-  <group if="$(arg goal_seeking)">
-    <node pkg="nodelet" type="nodelet" name="goal_seeking" args="load damn_behaviors/GoalSeeking $(arg manager)" required="true"/>
-    <node pkg="damn_sim" type="world_goals" name="world_goals"/>
-  </group>
+  <node if="$(arg goal_seeking)" pkg="nodelet" type="nodelet" name="goal_seeking" args="load damn_behaviors/GoalSeeking $(arg manager)" required="true"/>
+  <node pkg="damn_sim" type="world_goals" name="world_goals"/>
   <node pkg="damn_arbiter" type="mode_manager" name="mode_manager">
     <param name="initial_mode" value="$(arg weights)"/>
   </node>

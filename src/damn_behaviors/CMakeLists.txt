@@ -42,6 +42,8 @@ add_library(damn_behaviors_nodelets
   src/nodelets/goal_input.cpp
   src/nodelets/goal_seeking_nodelet.cpp
   src/nodelets/road_following_nodelet.cpp
+  src/nodelets/arc_params_ros.cpp
+  src/nodelets/geofence_nodelet.cpp
 )
 target_include_directories(damn_behaviors_nodelets PUBLIC include ${catkin_INCLUDE_DIRS} ${PCL_INCLUDE_DIRS})
 target_link_libraries(damn_behaviors_nodelets damn_behaviors_core ${catkin_LIBRARIES} ${PCL_LIBRARIES})

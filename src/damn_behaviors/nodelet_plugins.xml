@@ -11,4 +11,7 @@
   <class name="damn_behaviors/RoadFollowing" type="damn_behaviors::RoadFollowingNodelet" base_class_type="nodelet::Nodelet">
     <description>ALVINN-like road units (damn_msgs/RoadUnits) resampled onto the turn votes with a Gaussian.</description>
   </class>
+  <class name="damn_behaviors/Geofence" type="damn_behaviors::GeofenceNodelet" base_class_type="nodelet::Nodelet">
+    <description>Votes against arcs that leave the operating area (a polygon no sensor sees), like obstacle avoidance.</description>
+  </class>
 </library>

@@ -11,6 +11,7 @@
 
 #include "damn_arbiter/ros_params.h"
 #include "damn_behaviors/arc_evaluator.h"
+#include "damn_behaviors/arc_params_ros.h"
 #include "damn_behaviors/behavior.h"
 #include "damn_behaviors/cloud_obstacles.h"
 #include "damn_behaviors/obstacle_memory.h"
@@ -23,25 +24,13 @@ class ObstacleAvoidanceNodelet : public Behavior {
   void setup(ros::NodeHandle& nh, ros::NodeHandle& pnh) override {
     using damn_arbiter::failParam;
     using damn_arbiter::readParam;
-    readParam(pnh, "half_width", &arc_.half_width);
-    readParam(pnh, "front", &arc_.front);
-    readParam(pnh, "rear", &arc_.rear);
-    readParam(pnh, "margin", &arc_.margin);
-    readParam(pnh, "horizon", &arc_.horizon);
-    readParam(pnh, "step", &arc_.step);
-    readParam(pnh, "resolution", &arc_.resolution);
-    readParam(pnh, "max_overshoot", &arc_.max_overshoot);
-    readParam(pnh, "decel", &votes_.decel);
-    readParam(pnh, "min_distance", &votes_.min_distance);
-    readParam(pnh, "clear_distance", &votes_.clear_distance);
+    readArcVoteParams(pnh, &arc_, &votes_);
     readParam(pnh, "memory/resolution", &memory_params_.resolution);
     readParam(pnh, "memory/max_age", &memory_params_.max_age);
     readParam(pnh, "memory/radius", &memory_params_.radius);
     cloud_.configure(pnh, "odom_frame", "odom");  // ~ground, ~voxel, ~max_range, ... (cloud_obstacles.h)
     if (!(memory_params_.resolution > 0)) failParam("memory/resolution", "must be > 0 m");
     if (memory_params_.max_age < 0) failParam("memory/max_age", "must be >= 0 s");
-    for (const std::string& err : {arc_.check(), votes_.check()})
-      if (!err.empty()) throw std::runtime_error("~" + err);
 
     turn_ = &addSpace("turn", -0.2, 0.2, 81);
     speed_ = &addSpace("speed", 0.0, 5.0, 51);
