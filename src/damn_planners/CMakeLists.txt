@@ -8,12 +8,14 @@ add_compile_options(-Wall -Wextra)
 find_package(catkin REQUIRED COMPONENTS
   damn_arbiter damn_behaviors damn_msgs diagnostic_updater geometry_msgs nav_msgs nodelet pluginlib roscpp
   sensor_msgs tf2 tf2_ros tf2_geometry_msgs)
+find_package(ompl REQUIRED)  # OMPL_INCLUDE_DIRS, OMPL_LIBRARIES
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES damn_planners_core damn_planners_nodelets
+  LIBRARIES damn_planners_core damn_planners_ompl damn_planners_nodelets
   CATKIN_DEPENDS damn_arbiter damn_behaviors damn_msgs diagnostic_updater geometry_msgs nav_msgs nodelet roscpp
                  sensor_msgs tf2 tf2_ros
+  DEPENDS OMPL
 )
 
 # Planning algorithms: plain C++, no ROS types.
@@ -28,13 +30,19 @@ add_library(damn_planners_core
 target_include_directories(damn_planners_core PUBLIC include ${damn_behaviors_INCLUDE_DIRS})
 set_target_properties(damn_planners_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
+# The OMPL planner (ompl_planner.h): its own library so that only it links OMPL.
+add_library(damn_planners_ompl src/core/ompl_planner.cpp)
+target_include_directories(damn_planners_ompl PUBLIC include ${damn_behaviors_INCLUDE_DIRS} ${OMPL_INCLUDE_DIRS})
+target_link_libraries(damn_planners_ompl damn_planners_core ${OMPL_LIBRARIES})
+set_target_properties(damn_planners_ompl PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
 # Thin ROS wrappers.
-add_library(damn_planners_nodelets src/nodelets/dstar_behavior_nodelet.cpp)
+add_library(damn_planners_nodelets src/nodelets/dstar_behavior_nodelet.cpp src/nodelets/ompl_behavior_nodelet.cpp)
 target_include_directories(damn_planners_nodelets PUBLIC include ${catkin_INCLUDE_DIRS})
-target_link_libraries(damn_planners_nodelets damn_planners_core ${catkin_LIBRARIES})
+target_link_libraries(damn_planners_nodelets damn_planners_core damn_planners_ompl ${catkin_LIBRARIES})
 add_dependencies(damn_planners_nodelets ${catkin_EXPORTED_TARGETS})
 
-install(TARGETS damn_planners_core damn_planners_nodelets
+install(TARGETS damn_planners_core damn_planners_ompl damn_planners_nodelets
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
@@ -49,6 +57,9 @@ if(CATKIN_ENABLE_TESTING)
   target_include_directories(test_planners_core PRIVATE test ${PNG_INCLUDE_DIRS})
   target_compile_definitions(test_planners_core PRIVATE MAPS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test/maps")
   target_link_libraries(test_planners_core damn_planners_core ${PNG_LIBRARIES} gtest_main)
+
+  catkin_add_gtest(test_ompl_planner test/test_ompl_planner.cpp)
+  target_link_libraries(test_ompl_planner damn_planners_ompl gtest_main)
 
   # Closed loop in the simulator (roslaunch on its own master, about a minute).
   catkin_add_nosetests(test/test_cul_de_sac.py DEPENDENCIES damn_planners_nodelets)

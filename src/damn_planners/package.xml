@@ -5,7 +5,8 @@
   <description>
     Goal-directed map-based planners for DAMN (Rosenblatt &amp; Thorpe, sec. 2.2, Figure 6): an
     incremental D* Lite grid planner (plain C++) and the DStarBehavior nodelet that votes on each
-    turn option by the cost-to-goal a fixed distance ahead along its arc.
+    turn option by the cost-to-goal a fixed distance ahead along its arc; and the OmplBehavior
+    nodelet that plans a Dubins/Reeds-Shepp path with OMPL over the same grid and votes like pure pursuit along it.
   </description>
   <maintainer email="maintainers@damn-navigation.org">DAMN maintainers</maintainer>
   <license>BSD-3-Clause</license>
@@ -19,6 +20,7 @@
   <depend>geometry_msgs</depend>
   <depend>nav_msgs</depend>
   <depend>nodelet</depend>
+  <depend>ompl</depend>
   <depend>pluginlib</depend>
   <depend>roscpp</depend>
   <depend>sensor_msgs</depend>

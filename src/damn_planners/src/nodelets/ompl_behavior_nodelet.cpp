@@ -1,0 +1,222 @@
+// damn_planners/OmplBehavior: a second, independent goal-directed behavior (paper, sec. 2.2).
+// The same obstacle grid as DStarBehavior (damn_behaviors::CloudObstacles -> ObstacleGrid
+// in the map frame); OMPL plans a Dubins (or Reeds-Shepp) path with the vehicle's minimum
+// turning radius over it (ompl_planner.h), again when the goal changes, a path cell becomes
+// lethal or the vehicle strays more than ~max_deviation from the path; every cycle the turn
+// votes are a Gaussian around the pure-pursuit curvature to a lookahead point on the path.
+#include <nav_msgs/Path.h>
+#include <ompl/util/Console.h>
+#include <pluginlib/class_list_macros.hpp>
+#include <sensor_msgs/PointCloud2.h>
+#include <tf2/utils.h>
+#include <tf2_geometry_msgs/tf2_geometry_msgs.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "damn_arbiter/ros_params.h"
+#include "damn_behaviors/behavior.h"
+#include "damn_behaviors/cloud_obstacles.h"
+#include "damn_behaviors/gaussian_votes.h"
+#include "damn_behaviors/goal_input.h"
+#include "damn_planners/obstacle_grid.h"
+#include "damn_planners/ompl_planner.h"
+
+namespace damn_planners {
+
+using damn_behaviors::Pose2D;
+
+class OmplBehaviorNodelet : public damn_behaviors::Behavior {
+  double defaultRate() const override { return 1.0; }
+
+  void setup(ros::NodeHandle& nh, ros::NodeHandle& pnh) override {
+    using damn_arbiter::readParam;
+    OmplBehaviorParams& p = p_;
+    readParam(pnh, "resolution", &p.grid.resolution);
+    readParam(pnh, "origin_x", &p.grid.origin_x);
+    readParam(pnh, "origin_y", &p.grid.origin_y);
+    readParam(pnh, "width", &p.grid.width);
+    readParam(pnh, "height", &p.grid.height);
+    readParam(pnh, "half_width", &p.half_width);
+    readParam(pnh, "margin", &p.margin);
+    readParam(pnh, "cost_radius", &p.grid.cost_radius);
+    readParam(pnh, "min_hits", &p.grid.min_hits);
+    readParam(pnh, "turning_radius", &p.planner.turning_radius);
+    readParam(pnh, "reeds_shepp", &p.planner.reeds_shepp);
+    readParam(pnh, "planner", &p.planner.planner);
+    readParam(pnh, "plan_time", &p.planner.plan_time);
+    readParam(pnh, "simplify_time", &p.planner.simplify_time);
+    readParam(pnh, "fallback_time", &p.planner.fallback_time);
+    readParam(pnh, "range", &p.planner.range);
+    readParam(pnh, "goal_tolerance", &p.planner.goal_tolerance);
+    readParam(pnh, "bounds_margin", &p.planner.bounds_margin);
+    readParam(pnh, "check_step", &p.planner.check_step);
+    p.planner.path_step = p.grid.resolution;
+    readParam(pnh, "path_step", &p.planner.path_step);
+    readParam(pnh, "lookahead", &p.follow.lookahead);
+    readParam(pnh, "search_window", &p.follow.search_window);
+    readParam(pnh, "max_deviation", &p.max_deviation);
+    readParam(pnh, "replan_period", &p.replan_period);
+    readParam(pnh, "vote_width", &p.vote_width);
+    readParam(pnh, "arrival_radius", &p.arrival_radius);
+    p.grid.inflation = p.half_width + p.margin;
+    const std::string err = p.check();  // the one place every parameter is validated
+    if (!err.empty()) throw std::runtime_error("~" + err);
+    cloud_.configure(pnh, "map_frame", "map");  // ~ground, ~voxel, ~max_range, ... (damn_behaviors/cloud_obstacles.h)
+
+    turn_ = &addSpace("turn", -0.2, 0.2, 81);
+    const double k_max = 1.0 / p.planner.turning_radius;
+    if (k_max > std::max(std::abs(turn_->min), std::abs(turn_->max)) + 1e-9)
+      NODELET_WARN("ompl: 1/turning_radius = %.3f 1/m is beyond the turn space [%.3f, %.3f]", k_max, turn_->min, turn_->max);
+    // OMPL's own warnings would repeat on every plan (RRT* on Dubins: "requires a state space with
+    // symmetric distance"): said once here instead.
+    ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+    if (p.planner.planner == "rrtstar" && !p.planner.reeds_shepp)
+      NODELET_INFO("ompl: RRT* on the asymmetric Dubins space: valid, feasible paths, approximate rewiring (not asymptotically optimal)");
+    grid_ = std::make_unique<ObstacleGrid>(p.grid);
+    planner_ = std::make_unique<OmplPlanner>(*grid_, p.planner);
+    NODELET_INFO("ompl: %s %s, turning radius %.1f m, %.2f s per plan, grid %d x %d cells of %.2f m in %s",
+                 p.planner.planner.c_str(), p.planner.reeds_shepp ? "Reeds-Shepp" : "Dubins", p.planner.turning_radius,
+                 p.planner.plan_time, grid_->grid().width(), grid_->grid().height(), p.grid.resolution,
+                 cloud_.frame().c_str());
+    cloud_.start(nh, [this](const std::string& s, const std::string& r) {
+      std::lock_guard<std::mutex> lock(mutex());
+      reportBadInput(s, r);
+    });
+    cloud_sub_ = nh.subscribe("points", 2, &OmplBehaviorNodelet::onCloud, this);
+    goals_.setup(nh, pnh, cloud_.frame(), &mutex(), [this](const std::string& s, const std::string& r) { reportBadInput(s, r); });
+    path_pub_ = pnh.advertise<nav_msgs::Path>("path", 1, true);
+  }
+
+  void onCloud(const sensor_msgs::PointCloud2::ConstPtr& msg) {
+    std::vector<damn_behaviors::Point2> points;  // map frame
+    if (!cloud_.process(*msg, &points)) return;
+    std::vector<WorldPoint> world(points.size());
+    for (std::size_t i = 0; i < points.size(); ++i) world[i] = {points[i].x, points[i].y};
+    std::lock_guard<std::mutex> lock(mutex());
+    grid_->addScan(world);
+    grid_->takeChanged();  // the planner reads the grid itself; nothing accumulates
+    ++clouds_;
+  }
+
+  bool pose(Pose2D* out) {
+    try {
+      const auto t = cloud_.tf().lookupTransform(cloud_.frame(), cloud_.baseFrame(), ros::Time(0));
+      tf2::Quaternion q;
+      tf2::fromMsg(t.transform.rotation, q);
+      *out = {t.transform.translation.x, t.transform.translation.y, tf2::getYaw(q)};
+      return true;
+    } catch (const tf2::TransformException& e) {
+      NODELET_WARN_THROTTLE(5.0, "ompl: no %s -> %s transform yet: %s", cloud_.frame().c_str(), cloud_.baseFrame().c_str(), e.what());
+      return false;
+    }
+  }
+
+  // Why the path must be replanned, or nullptr.
+  const char* replanReason(const Pose2D& p, const ros::Time& now) {
+    if (static_cast<int>(goals_.tracker().index()) != active_goal_ || goals_.generation() != active_generation_)
+      return "new goal";
+    if (path_.empty()) return "no path";
+    if (planner_->blocked(path_, nearest_, p)) return "path blocked";
+    const FollowResult f = followPath(path_, p, p_.follow, nearest_);
+    if (f.deviation > p_.max_deviation) return "off the path";
+    if (p_.replan_period > 0 && (now - planned_at_).toSec() >= p_.replan_period) return "period";
+    return nullptr;
+  }
+
+  bool vote(const ros::Time& now) override {
+    Pose2D p;
+    if (!pose(&p)) return false;
+    goals_.tracker().update(p, p_.arrival_radius);
+    if (!goals_.tracker().hasGoal()) {
+      turn_->enabled = false;  // arrived or no goal: no opinion
+      return goals_.tracker().count() > 0;
+    }
+    if (const char* why = replanReason(p, now)) {
+      const Pose2D goal = goals_.tracker().current();
+      const OmplPlanResult r = planner_->plan(p, goal.x, goal.y);
+      ++plans_;
+      plan_ms_ = r.plan_ms;
+      plan_ms_max_ = std::max(plan_ms_max_, r.plan_ms);
+      status_ = r.status;
+      if (r.fallback) ++fallbacks_;
+      planned_at_ = now;
+      active_goal_ = static_cast<int>(goals_.tracker().index());
+      active_generation_ = goals_.generation();
+      nearest_ = 0;
+      path_ = r.path;
+      path_length_ = r.length;
+      publishPath(now);
+      if (!r.solved) {
+        ++failures_;
+        NODELET_WARN_THROTTLE(5.0, "ompl: no path to goal %zu at (%.1f, %.1f) (%s; replanning because: %s)",
+                              goals_.tracker().index(), goal.x, goal.y, r.status.c_str(), why);
+        return false;
+      }
+      NODELET_DEBUG("ompl: %s: path of %.1f m in %.0f ms", why, r.length, r.plan_ms);
+      reason_ = why;
+    }
+    const FollowResult f = followPath(path_, p, p_.follow, nearest_);
+    if (!f.ok) return false;
+    nearest_ = f.nearest;
+    deviation_ = f.deviation;
+    curvature_ = f.curvature;
+    const double k = std::min(std::max(f.curvature, turn_->values.front()), turn_->values.back());
+    damn_behaviors::gaussianVotes(turn_->values, k, p_.vote_width, &turn_->votes);
+    turn_->enabled = true;
+    return true;
+  }
+
+  void publishPath(const ros::Time& now) {
+    nav_msgs::Path path;
+    path.header.stamp = now;
+    path.header.frame_id = cloud_.frame();
+    for (const PathPose& q : path_) {
+      geometry_msgs::PoseStamped ps;
+      ps.header = path.header;
+      ps.pose.position.x = q.x;
+      ps.pose.position.y = q.y;
+      ps.pose.orientation.z = std::sin(0.5 * q.yaw);
+      ps.pose.orientation.w = std::cos(0.5 * q.yaw);
+      path.poses.push_back(ps);
+    }
+    path_pub_.publish(path);  // latched; an empty path when planning failed
+  }
+
+  void diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat) override {
+    stat.addf("goal", "%zu of %zu", goals_.tracker().index(), goals_.tracker().count());
+    stat.add("planner status", status_);
+    stat.addf("plan time (ms)", "%.1f", plan_ms_);
+    stat.addf("plan time max (ms)", "%.1f", plan_ms_max_);
+    stat.addf("path length (m)", "%.1f", path_length_);
+    stat.add("plans", plans_);
+    stat.add("failed plans", failures_);
+    stat.add("RRT fallbacks", fallbacks_);
+    stat.add("last replan reason", reason_);
+    stat.addf("deviation (m)", "%.2f", deviation_);
+    stat.addf("pursuit curvature (1/m)", "%.3f", curvature_);
+    stat.add("obstacle cells", grid_->obstacleCells());
+    stat.add("clouds", clouds_);
+  }
+
+  OmplBehaviorParams p_;
+  damn_behaviors::CloudObstacles cloud_;
+  std::unique_ptr<ObstacleGrid> grid_;
+  std::unique_ptr<OmplPlanner> planner_;
+  damn_behaviors::GoalInput goals_;  // goal, goals, move_base_simple/goal, goal/append, ~goals
+  int active_goal_ = -1;
+  std::uint64_t active_generation_ = 0;
+  Space* turn_ = nullptr;
+  ros::Subscriber cloud_sub_;
+  ros::Publisher path_pub_;
+  std::vector<PathPose> path_;
+  std::size_t nearest_ = 0;
+  ros::Time planned_at_;
+  std::string status_ = "not planned", reason_;
+  double plan_ms_ = 0.0, plan_ms_max_ = 0.0, path_length_ = 0.0, deviation_ = 0.0, curvature_ = 0.0;
+  std::uint64_t plans_ = 0, failures_ = 0, fallbacks_ = 0, clouds_ = 0;
+};
+
+}  // namespace damn_planners
+
+PLUGINLIB_EXPORT_CLASS(damn_planners::OmplBehaviorNodelet, nodelet::Nodelet)
