@@ -23,6 +23,7 @@ catkin_package(
 add_library(damn_behaviors_core
   src/core/arc_evaluator.cpp
   src/core/clearance_grid.cpp
+  src/core/field_of_regard_votes.cpp
   src/core/goal_seeking.cpp
   src/core/ground_filter.cpp
   src/core/limit_turn.cpp
@@ -42,6 +43,7 @@ add_library(damn_behaviors_nodelets
   src/nodelets/goal_input.cpp
   src/nodelets/goal_seeking_nodelet.cpp
   src/nodelets/road_following_nodelet.cpp
+  src/nodelets/field_of_regard_behaviors.cpp
   src/nodelets/arc_params_ros.cpp
   src/nodelets/geofence_nodelet.cpp
 )
@@ -60,10 +62,12 @@ install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
   catkin_add_gtest(test_behaviors_core
-    test/test_arc_evaluator.cpp test/test_votes.cpp test/test_goal_seeking.cpp test/test_obstacle_memory.cpp test/test_ground_filter.cpp test/test_unit_resampling.cpp)
+    test/test_arc_evaluator.cpp test/test_votes.cpp test/test_goal_seeking.cpp test/test_obstacle_memory.cpp test/test_ground_filter.cpp test/test_unit_resampling.cpp
+    test/test_field_of_regard_votes.cpp)
   target_link_libraries(test_behaviors_core damn_behaviors_core gtest_main)
   catkin_add_nosetests(test/test_regions.py)
   add_rostest(test/conformance.test)
+  add_rostest(test/field_of_regard_behaviors.test DEPENDENCIES damn_behaviors_nodelets)
   catkin_add_nosetests(test/test_closed_loop.py TIMEOUT 900 DEPENDENCIES damn_behaviors_nodelets)
 
   # Benchmarks: built with the tests, run by `make bench` (bench/run.sh).

@@ -14,4 +14,10 @@
   <class name="damn_behaviors/Geofence" type="damn_behaviors::GeofenceNodelet" base_class_type="nodelet::Nodelet">
     <description>Votes against arcs that leave the operating area (a polygon no sensor sees), like obstacle avoidance.</description>
   </class>
+  <class name="damn_behaviors/LookAtGoal" type="damn_behaviors::LookAtGoalNodelet" base_class_type="nodelet::Nodelet">
+    <description>Field of regard: positive ground votes (damn_msgs/GroundVotes) on a disc around the current goal, or ahead towards a far one.</description>
+  </class>
+  <class name="damn_behaviors/AvoidLookingAtObstacles" type="damn_behaviors::AvoidLookingAtObstaclesNodelet" base_class_type="nodelet::Nodelet">
+    <description>Field of regard: negative ground votes on the remembered obstacle cells on the commanded arc, which make the direction of travel impassable.</description>
+  </class>
 </library>

@@ -1,0 +1,72 @@
+#pragma once
+// Field-of-regard behaviors' cores (paper, sec. 2.1, Figure 3): which ground the cameras
+// should (or should not) look at, as polygons or a cell patch for the field-of-regard
+// arbiter (damn_msgs/GroundVotes). Plain C++, no ROS types. The nodelets are
+// damn_behaviors/LookAtGoal and damn_behaviors/AvoidLookingAtObstacles.
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "damn_behaviors/arc.h"
+#include "damn_behaviors/clearance_grid.h"
+
+namespace damn_behaviors {
+
+// LookAtGoal: a disc of patch_radius around the current goal if it is within max_distance
+// of the vehicle, else a disc of the same radius max_distance ahead on the line towards it.
+struct LookAtGoalParams {
+  double patch_radius = 3.0;    // m, radius of the voted disc, > 0
+  double max_distance = 10.0;   // m, goals farther than this: the disc at this distance towards them, > 0
+  double vote = 1.0;            // the positive vote cast on the disc, (0, 1]
+  int polygon_sides = 12;       // vertices of the disc polygon, 3 .. 64
+
+  // "" if usable, else "<parameter>: <what is wrong>" for the first problem found.
+  std::string check() const;
+};
+
+// The disc's centre in the frame of `vehicle` and the goal (e.g. map).
+Point2 lookAtGoalCentre(const LookAtGoalParams& p, const Pose2D& vehicle, double goal_x, double goal_y);
+// The disc as a polygon (counter-clockwise) in the same frame.
+std::vector<Point2> lookAtGoalPolygon(const LookAtGoalParams& p, const Pose2D& vehicle, double goal_x, double goal_y);
+
+// AvoidLookingAtObstacles: remembered obstacle cells on the path the vehicle is commanded
+// to drive (the arc of the commanded curvature, within corridor_half_width of it, from
+// min_distance to lookahead of arc length) make that direction impassable, so looking at
+// them is wasted; they get a negative vote.
+struct AvoidObstaclesParams {
+  double lookahead = 12.0;          // m of arc length ahead that is checked, > 0
+  double min_distance = 0.0;        // m of arc length; nearer obstacles are ignored, [0, lookahead)
+  double corridor_half_width = 1.5; // m, half width of the swept corridor around the arc, > 0
+  double cell = 0.5;                // m, side of the voted cells (patch resolution), > 0
+  double vote = 1.0;                // magnitude of the negative vote, (0, 1]
+  int max_cells = 10000;            // patch width * height at most this, else coarsened; >= 1
+
+  std::string check() const;
+};
+
+// Arc length along the arc of curvature k (1/m, + left) from the origin to the point of the
+// arc nearest (x, y) (base_link) and the distance from it; false if the nearest point is
+// behind the start (s < 0) or the point is the circle's centre.
+bool arcCoordinates(double k, double x, double y, double* s, double* d);
+
+// The obstacle points (base_link) inside the corridor of the arc of curvature k.
+void impassableObstacles(const AvoidObstaclesParams& p, double k, const std::vector<Point2>& base_points,
+                         std::vector<std::size_t>* selected);
+
+// A cell patch as damn_msgs/GroundVotes carries it: cell (i, j) is the square of side
+// `resolution` centred on origin + (i, j) * resolution; votes row-major, i fastest, NaN = no vote.
+struct VotePatch {
+  double resolution = 0.5;
+  double origin_x = 0.0, origin_y = 0.0;
+  unsigned width = 0, height = 0;
+  std::vector<float> votes;
+  std::size_t voted = 0;  // cells with a vote
+};
+
+// The patch (in the frame of `points`, e.g. odom) covering the points with `vote` on every
+// cell that contains one; cells are aligned to the global lattice of `resolution` (centres at
+// multiples of it), coarsened by doubling until width * height <= max_cells. Empty points:
+// width = height = 0.
+VotePatch pointPatch(const std::vector<Point2>& points, double resolution, float vote, int max_cells);
+
+}  // namespace damn_behaviors
