@@ -16,7 +16,7 @@ include_directories(include)
 include_directories(SYSTEM ${catkin_INCLUDE_DIRS})
 
 # Geometry and colours without OGRE (unit-tested).
-add_library(damn_rviz_geometry STATIC src/histogram_geometry.cpp src/palette.cpp
+add_library(damn_rviz_geometry STATIC src/histogram_geometry.cpp src/palette.cpp src/field_of_regard_geometry.cpp
   src/votes_chart_data.cpp src/votes_panel_ros.cpp)
 set_target_properties(damn_rviz_geometry PROPERTIES POSITION_INDEPENDENT_CODE ON)
 add_dependencies(damn_rviz_geometry ${catkin_EXPORTED_TARGETS})
@@ -30,6 +30,9 @@ add_library(damn_rviz
   include/damn_rviz/votes_chart.h
   src/votes_panel.cpp
   src/votes_chart.cpp
+  include/damn_rviz/field_of_regard_display.h
+  src/field_of_regard_display.cpp
+  src/field_of_regard_visual.cpp
 )
 target_link_libraries(damn_rviz damn_rviz_geometry ${catkin_LIBRARIES} Qt5::Widgets)
 add_dependencies(damn_rviz ${catkin_EXPORTED_TARGETS})
@@ -50,10 +53,13 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_geometry damn_rviz_geometry gtest_main)
   catkin_add_gtest(test_votes_chart test/test_votes_chart.cpp)
   target_link_libraries(test_votes_chart damn_rviz_geometry gtest_main)
+  catkin_add_gtest(test_field_of_regard_geometry test/test_field_of_regard_geometry.cpp)
+  target_link_libraries(test_field_of_regard_geometry damn_rviz_geometry gtest_main)
   # The panel itself (offscreen Qt) against the Figure 2 arbiter's set_weights.
   add_rostest_gtest(test_votes_panel test/votes_panel.test test/test_votes_panel.cpp)
   target_link_libraries(test_votes_panel damn_rviz ${catkin_LIBRARIES} Qt5::Widgets)
   add_rostest(test/rviz_screenshot.test)
+  add_rostest(test/field_of_regard_rviz.test)
   add_rostest(test/votes_panel_rviz.test)
   add_rostest(test/bag_tools.test)
   add_rostest(test/launch_files.test)

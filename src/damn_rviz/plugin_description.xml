@@ -5,6 +5,12 @@
       chosen command (Rosenblatt and Thorpe, Figure 2).</description>
     <message_type>damn_msgs/ArbiterState</message_type>
   </class>
+  <class name="damn_rviz/FieldOfRegard" type="damn_rviz::FieldOfRegardDisplay" base_class_type="rviz::Display">
+    <description>DAMN field-of-regard arbiter state (damn_msgs/FieldOfRegardState): every pan-tilt
+      option's ground footprint shaded by its vote, the chosen one darkest (Rosenblatt and Thorpe,
+      Figure 3).</description>
+    <message_type>damn_msgs/FieldOfRegardState</message_type>
+  </class>
   <class name="damn_rviz/VotesPanel" type="damn_rviz::VotesPanel" base_class_type="rviz::Panel">
     <description>DAMN votes of one arbiter (damn/&lt;space&gt;/state) as a 2-D chart in the layout of
       Rosenblatt and Thorpe's Figure 2 (each behavior, combined, smoothed with the chosen command),
