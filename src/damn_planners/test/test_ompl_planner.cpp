@@ -1,7 +1,11 @@
 // OmplPlanner on known grids: around a wall, collision-free, within the turning radius, no
 // path to an enclosed goal; pure pursuit along a path; parameter checks.
 #include <gtest/gtest.h>
+#include <ompl/base/ScopedState.h>
+#include <ompl/base/spaces/DubinsStateSpace.h>
 #include <ompl/util/Console.h>
+
+#include <random>
 
 #include <cmath>
 
@@ -202,4 +206,29 @@ TEST(OmplParams, Checks) {
   p = OmplBehaviorParams{};
   p.grid.resolution = 0.0;
   EXPECT_EQ(p.check().rfind("resolution:", 0), 0u);
+}
+
+// The planner's Dubins distance equals OMPL's DubinsStateSpace on random pairs of states
+// within 15 m (where OMPL's asserts hold), and is finite where OMPL's abort the process.
+TEST(Dubins, MatchesOmplAndDoesNotAbort) {
+  auto space = std::make_shared<ompl::base::DubinsStateSpace>(5.0);
+  ompl::base::ScopedState<ompl::base::SE2StateSpace> a(space), b(space);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> xy(-15.0, 15.0), yaw(-M_PI, M_PI);
+  for (int i = 0; i < 20000; ++i) {
+    const PathPose p{xy(rng), xy(rng), yaw(rng)}, q{xy(rng), xy(rng), yaw(rng)};
+    a->setXY(p.x, p.y);
+    a->setYaw(p.yaw);
+    b->setXY(q.x, q.y);
+    b->setYaw(q.yaw);
+    ASSERT_NEAR(dubinsDistance(p, q, 5.0), space->distance(a.get(), b.get()), 1e-9) << i;
+  }
+  EXPECT_NEAR(dubinsDistance({0, 0, 0}, {10, 0, 0}, 5.0), 10.0, 1e-9);
+  EXPECT_NEAR(dubinsDistance({0, 0, 0}, {0, 10, M_PI}, 5.0), 5.0 * M_PI, 1e-9);  // a half circle left
+  // OMPL 1.5.2: "dubinsLSL: Assertion `fabs(p * sin(alpha + t) + ca - cb) < 2 * DUBINS_EPS' failed".
+  const double d = dubinsDistance({-38.395044547878399, 21.842246276652077, 1.4820459308707443},
+                                  {-35.589248312598414, 69.399331014119355, 0.70917964030804104}, 5.0);
+  EXPECT_TRUE(std::isfinite(d));
+  EXPECT_GT(d, 47.0);
+  EXPECT_LT(d, 60.0);
 }

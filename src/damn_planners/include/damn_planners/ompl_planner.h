@@ -2,8 +2,9 @@
 // OmplPlanner: a kinematically feasible path over the known map (an ObstacleGrid) with
 // OMPL, in a Dubins (forward only) or Reeds-Shepp state space whose curves have the
 // vehicle's minimum turning radius, with a time-bounded planner (RRT* by default). A state
-// is valid when its cell is inside the grid and not lethal (unknown cells are free: the
-// optimistic unknown environment, as D* Lite's). The goal is a disc (any heading).
+// is valid when no cell within check_step / 2 of it (a square) is lethal or outside the grid,
+// so that the curve between two checks check_step apart crosses no lethal cell (unknown
+// cells are free: the optimistic unknown environment, as D* Lite's). The goal is a disc (any heading).
 // Then pure pursuit along the path (followPath): the nearest path pose, the deviation from
 // it and the curvature of the arc through a lookahead point further along the path.
 // Plain C++ (and OMPL), no ROS types.
@@ -67,6 +68,8 @@ class OmplPlanner {
 
  private:
   bool valid(double x, double y, const damn_behaviors::Pose2D* exempt) const;
+  // The planner's (conservative) state test: no lethal cell within a square of half side h.
+  bool clear(double x, double y, double h, const damn_behaviors::Pose2D* exempt) const;
 
   const ObstacleGrid& grid_;
   OmplPlannerParams p_;
@@ -92,6 +95,11 @@ struct FollowResult {
 // the vehicle frame; a point behind the vehicle gives the largest |k| towards it.
 FollowResult followPath(const std::vector<PathPose>& path, const damn_behaviors::Pose2D& vehicle,
                         const FollowParams& params, std::size_t hint);
+
+// Length (m) of the shortest forward Dubins path, as the planner's Dubins space computes it
+// (OMPL's formulas without OMPL 1.5.2's asserts, which abort on rounding for some far-apart
+// states; see ompl_planner.cpp).
+double dubinsDistance(const PathPose& from, const PathPose& to, double radius);
 
 // Everything the OmplBehavior nodelet reads, validated in one place.
 struct OmplBehaviorParams {

@@ -50,6 +50,105 @@ class DiscGoal : public ob::GoalSampleableRegion {
   mutable ompl::RNG rng_;
 };
 
+// OMPL 1.5.2's DubinsStateSpace checks its own arithmetic with assert(), and Debian builds it
+// with assertions on: for some far-apart pairs of states (about 1 in 10^7 random pairs in a
+// 200 m box, radius 5 m; it happened in closed loop) the check fails by rounding and
+// aborts the process (the whole nodelet manager). The same shortest-path computation
+// (Shkel & Lumelsky's six words, OMPL's formulas) without the asserts; OMPL's integration
+// along the path (its protected interpolate(from, path, t, state)) is reused.
+constexpr double kDubinsEps = 1e-6;
+constexpr double kDubinsZero = -1e-7;
+using DubinsPath = ob::DubinsStateSpace::DubinsPath;
+const auto* const kTypes = ob::DubinsStateSpace::dubinsPathType;
+
+double mod2pi(double x) {
+  if (x < 0 && x > kDubinsZero) return 0;
+  const double xm = x - 2.0 * M_PI * std::floor(x / (2.0 * M_PI));
+  return 2.0 * M_PI - xm < 0.5 * kDubinsEps ? 0.0 : xm;
+}
+
+DubinsPath shortestDubins(double d, double alpha, double beta) {
+  alpha = mod2pi(alpha);
+  beta = mod2pi(beta);
+  if (d < kDubinsEps && std::abs(alpha - beta) < kDubinsEps) return DubinsPath(kTypes[0], 0.0, d, 0.0);
+  const double ca = std::cos(alpha), sa = std::sin(alpha), cb = std::cos(beta), sb = std::sin(beta);
+  DubinsPath best;  // length "infinite"
+  const auto consider = [&best](const DubinsPath& p) {
+    if (p.length() < best.length()) best = p;
+  };
+  double tmp = 2. + d * d - 2. * (ca * cb + sa * sb - d * (sa - sb));  // LSL
+  if (tmp >= kDubinsZero) {
+    const double theta = std::atan2(cb - ca, d + sa - sb);
+    consider(DubinsPath(kTypes[0], mod2pi(-alpha + theta), std::sqrt(std::max(tmp, 0.)), mod2pi(beta - theta)));
+  }
+  tmp = 2. + d * d - 2. * (ca * cb + sa * sb - d * (sb - sa));  // RSR
+  if (tmp >= kDubinsZero) {
+    const double theta = std::atan2(ca - cb, d - sa + sb);
+    consider(DubinsPath(kTypes[1], mod2pi(alpha - theta), std::sqrt(std::max(tmp, 0.)), mod2pi(-beta + theta)));
+  }
+  tmp = d * d - 2. + 2. * (ca * cb + sa * sb - d * (sa + sb));  // RSL
+  if (tmp >= kDubinsZero) {
+    const double p = std::sqrt(std::max(tmp, 0.));
+    const double theta = std::atan2(ca + cb, d - sa - sb) - std::atan2(2., p);
+    consider(DubinsPath(kTypes[2], mod2pi(alpha - theta), p, mod2pi(beta - theta)));
+  }
+  tmp = -2. + d * d + 2. * (ca * cb + sa * sb + d * (sa + sb));  // LSR
+  if (tmp >= kDubinsZero) {
+    const double p = std::sqrt(std::max(tmp, 0.));
+    const double theta = std::atan2(-ca - cb, d + sa + sb) - std::atan2(-2., p);
+    consider(DubinsPath(kTypes[3], mod2pi(-alpha + theta), p, mod2pi(-beta + theta)));
+  }
+  tmp = .125 * (6. - d * d + 2. * (ca * cb + sa * sb + d * (sa - sb)));  // RLR
+  if (std::abs(tmp) < 1.) {
+    const double p = 2.0 * M_PI - std::acos(tmp);
+    const double theta = std::atan2(ca - cb, d - sa + sb);
+    const double t = mod2pi(alpha - theta + .5 * p);
+    consider(DubinsPath(kTypes[4], t, p, mod2pi(alpha - beta - t + p)));
+  }
+  tmp = .125 * (6. - d * d + 2. * (ca * cb + sa * sb - d * (sa - sb)));  // LRL
+  if (std::abs(tmp) < 1.) {
+    const double p = 2.0 * M_PI - std::acos(tmp);
+    const double theta = std::atan2(-ca + cb, d + sa - sb);
+    const double t = mod2pi(-alpha + theta + .5 * p);
+    consider(DubinsPath(kTypes[5], t, p, mod2pi(beta - alpha - t + p)));
+  }
+  return best;
+}
+
+class SafeDubinsStateSpace : public ob::DubinsStateSpace {
+ public:
+  explicit SafeDubinsStateSpace(double radius) : ob::DubinsStateSpace(radius) {}
+  double distance(const ob::State* a, const ob::State* b) const override { return rho_ * path(a, b).length(); }
+  void interpolate(const ob::State* from, const ob::State* to, double t, ob::State* state) const override {
+    bool first = true;
+    DubinsPath p;
+    interpolate(from, to, t, first, p, state);
+  }
+  void interpolate(const ob::State* from, const ob::State* to, double t, bool& first, DubinsPath& p,
+                   ob::State* state) const override {
+    if (first) {
+      if (t >= 1.) {
+        if (to != state) copyState(state, to);
+        return;
+      }
+      if (t <= 0.) {
+        if (from != state) copyState(state, from);
+        return;
+      }
+      p = path(from, to);
+      first = false;
+    }
+    ob::DubinsStateSpace::interpolate(from, p, t, state);
+  }
+  DubinsPath path(const ob::State* a, const ob::State* b) const {
+    const auto* s1 = a->as<StateType>();
+    const auto* s2 = b->as<StateType>();
+    const double dx = s2->getX() - s1->getX(), dy = s2->getY() - s1->getY();
+    const double th = std::atan2(dy, dx);
+    return shortestDubins(std::sqrt(dx * dx + dy * dy) / rho_, s1->getYaw() - th, s2->getYaw() - th);
+  }
+};
+
 }  // namespace
 
 std::string OmplPlannerParams::check() const {
@@ -90,6 +189,26 @@ bool OmplPlanner::valid(double x, double y, const damn_behaviors::Pose2D* exempt
   return exempt && std::hypot(x - exempt->x, y - exempt->y) <= grid_.params().inflation;
 }
 
+bool OmplPlanner::clear(double x, double y, double h, const damn_behaviors::Pose2D* exempt) const {
+  // Every cell the square [x - h, x + h]^2 touches: the curve between two checks h * 2 apart
+  // stays within h of one of them, so it crosses no lethal cell.
+  const double res = grid_.resolution();
+  const int x0 = static_cast<int>(std::floor((x - h - grid_.params().origin_x) / res));
+  const int x1 = static_cast<int>(std::floor((x + h - grid_.params().origin_x) / res));
+  const int y0 = static_cast<int>(std::floor((y - h - grid_.params().origin_y) / res));
+  const int y1 = static_cast<int>(std::floor((y + h - grid_.params().origin_y) / res));
+  const CostGrid& g = grid_.grid();
+  for (int cy = y0; cy <= y1; ++cy)
+    for (int cx = x0; cx <= x1; ++cx) {
+      if (!g.inside(cx, cy)) return false;
+      if (!g.lethal(g.index(cx, cy))) continue;
+      if (!exempt) return false;
+      const WorldPoint c = grid_.centre(g.index(cx, cy));
+      if (std::hypot(c.x - exempt->x, c.y - exempt->y) > grid_.params().inflation + res) return false;
+    }
+  return true;
+}
+
 OmplPlanResult OmplPlanner::plan(const damn_behaviors::Pose2D& start, double goal_x, double goal_y) const {
   const auto t0 = std::chrono::steady_clock::now();
   OmplPlanResult result;
@@ -98,7 +217,7 @@ OmplPlanResult OmplPlanner::plan(const damn_behaviors::Pose2D& start, double goa
   if (p_.reeds_shepp)
     space = std::make_shared<ob::ReedsSheppStateSpace>(p_.turning_radius);
   else
-    space = std::make_shared<ob::DubinsStateSpace>(p_.turning_radius);
+    space = std::make_shared<SafeDubinsStateSpace>(p_.turning_radius);
   ob::RealVectorBounds bounds(2);
   bounds.setLow(0, std::max(g.origin_x, std::min(start.x, goal_x) - p_.bounds_margin));
   bounds.setHigh(0, std::min(g.origin_x + g.width, std::max(start.x, goal_x) + p_.bounds_margin));
@@ -115,11 +234,11 @@ OmplPlanResult OmplPlanner::plan(const damn_behaviors::Pose2D& start, double goa
   const int start_cell = grid_.cellAt(start.x, start.y);
   const bool exempt = start_cell >= 0 && grid_.grid().lethal(start_cell);
   const damn_behaviors::Pose2D start_copy = start;
-  ss.setStateValidityChecker([this, exempt, start_copy](const ob::State* s) {
-    const auto* st = s->as<ob::SE2StateSpace::StateType>();
-    return valid(st->getX(), st->getY(), exempt ? &start_copy : nullptr);
-  });
   const double step = p_.check_step > 0 ? p_.check_step : 0.5 * g.resolution;
+  ss.setStateValidityChecker([this, exempt, start_copy, step](const ob::State* s) {
+    const auto* st = s->as<ob::SE2StateSpace::StateType>();
+    return clear(st->getX(), st->getY(), 0.5 * step, exempt ? &start_copy : nullptr);
+  });
   si->setStateValidityCheckingResolution(std::min(1.0, step / space->getMaximumExtent()));
 
   ob::ScopedState<ob::SE2StateSpace> s(space);
@@ -232,6 +351,16 @@ FollowResult followPath(const std::vector<PathPose>& path, const damn_behaviors:
     r.curvature = ly >= 0 ? std::max(r.curvature, k) : std::min(r.curvature, -k);
   }
   return r;
+}
+
+double dubinsDistance(const PathPose& from, const PathPose& to, double radius) {
+  auto space = std::make_shared<SafeDubinsStateSpace>(radius);
+  ob::ScopedState<ob::SE2StateSpace> a(space), b(space);
+  a->setXY(from.x, from.y);
+  a->setYaw(from.yaw);
+  b->setXY(to.x, to.y);
+  b->setYaw(to.yaw);
+  return space->distance(a.get(), b.get());
 }
 
 }  // namespace damn_planners
