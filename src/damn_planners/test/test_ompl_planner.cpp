@@ -204,6 +204,9 @@ TEST(OmplParams, Checks) {
   p.vote_width = 0.0;
   EXPECT_EQ(p.check().rfind("vote_width:", 0), 0u);
   p = OmplBehaviorParams{};
+  p.veto_distance = -1.0;
+  EXPECT_EQ(p.check().rfind("veto_distance:", 0), 0u);
+  p = OmplBehaviorParams{};
   p.grid.resolution = 0.0;
   EXPECT_EQ(p.check().rfind("resolution:", 0), 0u);
 }
@@ -231,4 +234,26 @@ TEST(Dubins, MatchesOmplAndDoesNotAbort) {
   EXPECT_TRUE(std::isfinite(d));
   EXPECT_GT(d, 47.0);
   EXPECT_LT(d, 60.0);
+}
+
+// Gaussian around the pursuit curvature; arcs into a wall 4 m ahead vetoed.
+TEST(PursuitVotes, GaussianAndVeto) {
+  ObstacleGrid grid(gridParams());
+  const std::vector<double> options{-0.2, -0.1, 0.0, 0.1, 0.2};
+  std::vector<float> v;
+  pursuitVotes(options, 0.1, 0.03, grid, {5.0, 15.0, 0.0}, 6.0, 0.125, &v);
+  ASSERT_EQ(v.size(), 5u);
+  EXPECT_FLOAT_EQ(v[3], 1.0f);
+  EXPECT_LT(v[2], 0.0f);
+  pursuitVotes(options, 0.5, 0.03, grid, {5.0, 15.0, 0.0}, 6.0, 0.125, &v);  // clipped to 0.2
+  EXPECT_FLOAT_EQ(v[4], 1.0f);
+  std::vector<WorldPoint> wall;
+  for (double y = 14.5; y <= 15.5; y += 0.1) wall.push_back({10.5, y});  // 5.5 m ahead, lethal from 4.2 m
+  grid.addObstacles(wall);
+  pursuitVotes(options, 0.0, 1.0, grid, {5.0, 15.0, 0.0}, 6.0, 0.125, &v);  // wide: every vote > -1 but vetoed ones
+  EXPECT_FLOAT_EQ(v[2], -1.0f);  // straight into the wall
+  EXPECT_GT(v[0], -1.0f);        // the sharpest turns clear it
+  EXPECT_GT(v[4], -1.0f);
+  pursuitVotes(options, 0.0, 1.0, grid, {5.0, 15.0, 0.0}, 0.0, 0.125, &v);  // veto off
+  EXPECT_FLOAT_EQ(v[2], 1.0f);
 }

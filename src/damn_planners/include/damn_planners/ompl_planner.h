@@ -96,6 +96,13 @@ struct FollowResult {
 FollowResult followPath(const std::vector<PathPose>& path, const damn_behaviors::Pose2D& vehicle,
                         const FollowParams& params, std::size_t hint);
 
+// The turn votes: a Gaussian of width `width` around the pursuit curvature k (clipped to the
+// options' range, damn_behaviors/gaussian_votes.h), and -1 for every option whose arc
+// crosses a lethal cell within `veto_distance` m (arc_votes.h's arcBlocked, checked every
+// `step` m; 0 = no veto): a stale path must not pull the vehicle into a new obstacle.
+void pursuitVotes(const std::vector<double>& options, double k, double width, const ObstacleGrid& grid,
+                  const damn_behaviors::Pose2D& pose, double veto_distance, double step, std::vector<float>* votes);
+
 // Length (m) of the shortest forward Dubins path, as the planner's Dubins space computes it
 // (OMPL's formulas without OMPL 1.5.2's asserts, which abort on rounding for some far-apart
 // states; see ompl_planner.cpp).
@@ -111,6 +118,7 @@ struct OmplBehaviorParams {
   double max_deviation = 2.0;   // m from the path before replanning
   double replan_period = 0.0;   // s between replans of an unchanged, unblocked path (0 = never)
   double vote_width = 0.03;     // 1/m, sigma of the Gaussian of votes around the pursuit curvature
+  double veto_distance = 6.0;   // m along each arc checked for lethal cells (-1; 0 = off)
   double arrival_radius = 3.0;  // m, a goal closer than this is reached (as GoalSeeking)
 
   // "" if usable, else "<parameter>: <reason>" (the names of the nodelet's ~parameters).

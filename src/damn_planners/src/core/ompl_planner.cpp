@@ -9,6 +9,9 @@
 #include <ompl/geometric/planners/sst/SST.h>
 #include <ompl/util/RandomNumbers.h>
 
+#include "damn_behaviors/gaussian_votes.h"
+#include "damn_planners/arc_votes.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -174,6 +177,7 @@ std::string OmplBehaviorParams::check() const {
   if (!(max_deviation > 0) || !finite(max_deviation)) return "max_deviation: must be > 0 m";
   if (!(replan_period >= 0) || !finite(replan_period)) return "replan_period: must be >= 0 s";
   if (!(vote_width > 0) || !finite(vote_width)) return "vote_width: must be > 0 1/m";
+  if (!(veto_distance >= 0) || !finite(veto_distance)) return "veto_distance: must be >= 0 m";
   if (!(arrival_radius > 0) || !finite(arrival_radius)) return "arrival_radius: must be > 0 m";
   for (const std::string& err : {grid.check(), planner.check()})
     if (!err.empty()) return err;
@@ -351,6 +355,18 @@ FollowResult followPath(const std::vector<PathPose>& path, const damn_behaviors:
     r.curvature = ly >= 0 ? std::max(r.curvature, k) : std::min(r.curvature, -k);
   }
   return r;
+}
+
+void pursuitVotes(const std::vector<double>& options, double k, double width, const ObstacleGrid& grid,
+                  const damn_behaviors::Pose2D& pose, double veto_distance, double step, std::vector<float>* votes) {
+  if (!options.empty()) k = std::min(std::max(k, options.front()), options.back());
+  damn_behaviors::gaussianVotes(options, k, width, votes);
+  if (!(veto_distance > 0)) return;
+  ArcVoteParams arc;
+  arc.lookahead = veto_distance;
+  arc.step = step;
+  for (std::size_t i = 0; i < options.size(); ++i)
+    if (arcBlocked(arc, grid, pose, options[i])) (*votes)[i] = -1.0f;
 }
 
 double dubinsDistance(const PathPose& from, const PathPose& to, double radius) {

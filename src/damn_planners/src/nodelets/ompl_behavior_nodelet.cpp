@@ -17,7 +17,6 @@
 #include "damn_arbiter/ros_params.h"
 #include "damn_behaviors/behavior.h"
 #include "damn_behaviors/cloud_obstacles.h"
-#include "damn_behaviors/gaussian_votes.h"
 #include "damn_behaviors/goal_input.h"
 #include "damn_planners/obstacle_grid.h"
 #include "damn_planners/ompl_planner.h"
@@ -58,6 +57,7 @@ class OmplBehaviorNodelet : public damn_behaviors::Behavior {
     readParam(pnh, "max_deviation", &p.max_deviation);
     readParam(pnh, "replan_period", &p.replan_period);
     readParam(pnh, "vote_width", &p.vote_width);
+    readParam(pnh, "veto_distance", &p.veto_distance);
     readParam(pnh, "arrival_radius", &p.arrival_radius);
     p.grid.inflation = p.half_width + p.margin;
     const std::string err = p.check();  // the one place every parameter is validated
@@ -161,8 +161,8 @@ class OmplBehaviorNodelet : public damn_behaviors::Behavior {
     nearest_ = f.nearest;
     deviation_ = f.deviation;
     curvature_ = f.curvature;
-    const double k = std::min(std::max(f.curvature, turn_->values.front()), turn_->values.back());
-    damn_behaviors::gaussianVotes(turn_->values, k, p_.vote_width, &turn_->votes);
+    pursuitVotes(turn_->values, f.curvature, p_.vote_width, *grid_, p, p_.veto_distance, 0.5 * p_.grid.resolution,
+                 &turn_->votes);
     turn_->enabled = true;
     return true;
   }
