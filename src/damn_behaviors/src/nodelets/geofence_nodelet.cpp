@@ -15,6 +15,7 @@
 #include "damn_behaviors/arc_evaluator.h"
 #include "damn_behaviors/arc_params_ros.h"
 #include "damn_behaviors/behavior.h"
+#include "damn_behaviors/point_list_param.h"
 #include "damn_behaviors/vehicle_state.h"
 
 namespace damn_behaviors {
@@ -28,23 +29,11 @@ class GeofenceNodelet : public Behavior {
     readParam(pnh, "map_frame", &map_frame_);
     readParam(pnh, "base_frame", &base_frame_);
     if (!(spacing_ > 0.01)) failParam("spacing", "must be > 0.01 m");
-    XmlRpc::XmlRpcValue list;
-    if (pnh.getParam("polygon", list)) {
+    std::vector<std::array<double, 2>> points;
+    if (readPointList(pnh, "polygon", &points)) {
+      if (points.size() < 3) failParam("polygon", "must be at least 3 [x, y] points in the map frame");
       std::vector<Point2> polygon;
-      if (list.getType() != XmlRpc::XmlRpcValue::TypeArray || list.size() < 3)
-        failParam("polygon", "must be at least 3 [x, y] points in the map frame");
-      for (int i = 0; i < list.size(); ++i) {
-        const std::string name = "polygon[" + std::to_string(i) + "]";
-        if (list[i].getType() != XmlRpc::XmlRpcValue::TypeArray || list[i].size() != 2) failParam(name, "must be [x, y]");
-        double xy[2];
-        for (int j = 0; j < 2; ++j) {
-          XmlRpc::XmlRpcValue& v = list[i][j];
-          if (v.getType() == XmlRpc::XmlRpcValue::TypeDouble) xy[j] = static_cast<double>(v);
-          else if (v.getType() == XmlRpc::XmlRpcValue::TypeInt) xy[j] = static_cast<int>(v);
-          else failParam(name, "must be two numbers");
-        }
-        polygon.push_back({static_cast<float>(xy[0]), static_cast<float>(xy[1])});
-      }
+      for (const auto& p : points) polygon.push_back({static_cast<float>(p[0]), static_cast<float>(p[1])});
       setBoundary(polygon);
     }
     turn_ = &addSpace("turn", -0.2, 0.2, 81);

@@ -2,11 +2,9 @@
 
 #include <cmath>
 
-#include "damn_arbiter/ros_params.h"
+#include "damn_behaviors/point_list_param.h"
 
 namespace damn_behaviors {
-
-using damn_arbiter::failParam;
 
 void GoalInput::setup(ros::NodeHandle& nh, ros::NodeHandle& pnh, const std::string& map_frame, std::mutex* mutex,
                       Reporter report) {
@@ -14,23 +12,9 @@ void GoalInput::setup(ros::NodeHandle& nh, ros::NodeHandle& pnh, const std::stri
   mutex_ = mutex;
   report_ = std::move(report);
   std::vector<Pose2D> goals;
-  XmlRpc::XmlRpcValue list;
-  if (pnh.getParam("goals", list)) {
-    if (list.getType() != XmlRpc::XmlRpcValue::TypeArray) failParam("goals", "must be a list of [x, y] in the map frame");
-    for (int i = 0; i < list.size(); ++i) {
-      const std::string name = "goals[" + std::to_string(i) + "]";
-      if (list[i].getType() != XmlRpc::XmlRpcValue::TypeArray || list[i].size() != 2) failParam(name, "must be [x, y]");
-      double xy[2];
-      for (int j = 0; j < 2; ++j) {
-        XmlRpc::XmlRpcValue& v = list[i][j];
-        if (v.getType() == XmlRpc::XmlRpcValue::TypeDouble) xy[j] = static_cast<double>(v);
-        else if (v.getType() == XmlRpc::XmlRpcValue::TypeInt) xy[j] = static_cast<int>(v);
-        else failParam(name, "must be two numbers");
-        if (!std::isfinite(xy[j])) failParam(name, "must be finite");
-      }
-      goals.push_back({xy[0], xy[1], 0.0});
-    }
-  }
+  std::vector<std::array<double, 2>> points;
+  if (readPointList(pnh, "goals", &points))
+    for (const auto& p : points) goals.push_back({p[0], p[1], 0.0});
   replace(goals);
   goal_sub_ = nh.subscribe<geometry_msgs::PoseStamped>(
       "goal", 10, [this](const geometry_msgs::PoseStamped::ConstPtr& m) { onPose(m, "goal"); });
