@@ -36,7 +36,9 @@ add_library(damn_sim_core
   src/load_world.cpp
   src/params.cpp
   src/simulation.cpp
-  src/lidar.cpp)
+  src/lidar.cpp
+  src/ray_cast.cpp
+  src/depth_camera.cpp)
 target_link_libraries(damn_sim_core ${BULLET_LIBRARIES} yaml-cpp ${PNG_LIBRARIES} Threads::Threads)
 
 # The ROS node: params, topics, tf, clock.
@@ -67,6 +69,8 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_simulation damn_sim_core)
   catkin_add_gtest(test_lidar test/test_lidar.cpp WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/test)
   target_link_libraries(test_lidar damn_sim_core)
+  catkin_add_gtest(test_camera test/test_camera.cpp WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/test)
+  target_link_libraries(test_camera damn_sim_core)
   catkin_add_nosetests(test/test_python.py)
   catkin_add_nosetests(test/test_pan_tilt.py)
   add_rostest(test/pan_tilt.test)

@@ -2,6 +2,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "damn_sim/camera_params.h"
 #include "damn_sim/lidar_params.h"
 #include "damn_sim/vehicle_params.h"
 
@@ -69,6 +70,29 @@ void LidarParams::validate() const
   DAMN_NONNEG("lidar/", noise_stddev);
   require(std::isfinite(x) && std::isfinite(y) && std::isfinite(z) && std::isfinite(yaw), "lidar/x,y,z,yaw", "must be finite", x);
   require(threads >= 1 && threads <= 64, "lidar/threads", "must be in [1, 64]", threads);
+}
+
+}  // namespace damn_sim
+
+namespace damn_sim
+{
+void CameraParams::validate() const
+{
+  require(width >= 1 && width <= 4096, "camera/width", "must be in [1, 4096]", width);
+  require(height >= 1 && height <= 4096, "camera/height", "must be in [1, 4096]", height);
+  require(std::isfinite(h_fov) && h_fov > 0 && h_fov < 3.0, "camera/h_fov", "must be in (0, 3) rad", h_fov);
+  require(std::isfinite(v_fov) && v_fov > 0 && v_fov < 3.0, "camera/v_fov", "must be in (0, 3) rad", v_fov);
+  DAMN_POSITIVE("camera/", rate);
+  DAMN_NONNEG("camera/", min_range);
+  DAMN_POSITIVE("camera/", max_range);
+  require(max_range > min_range, "camera/max_range", "must be > min_range", max_range);
+  DAMN_NONNEG("camera/", noise_stddev);
+  require(std::isfinite(mount_x) && std::isfinite(mount_y) && std::isfinite(mount_height), "camera/mount_x,mount_y,mount_height", "must be finite", mount_x);
+  DAMN_POSITIVE("camera/", max_joint_age);
+  if (frame.empty())
+    throw std::invalid_argument("camera/frame: must not be empty");
+  if (pan_joint.empty() || tilt_joint.empty() || pan_joint == tilt_joint)
+    throw std::invalid_argument("camera/pan_joint: pan_joint and tilt_joint must be non-empty and differ");
 }
 
 }  // namespace damn_sim

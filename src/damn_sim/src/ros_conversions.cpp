@@ -1,5 +1,6 @@
 #include "damn_sim/ros_conversions.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -79,6 +80,30 @@ void toPointCloud2(const std::vector<LidarPoint>& points, sensor_msgs::PointClou
     std::memcpy(d + 16, &p.ring, 2);
     d += cloud.point_step;
   }
+}
+
+void toPointCloud2(const std::vector<CameraPoint>& points, uint32_t width, uint32_t height,
+                   sensor_msgs::PointCloud2& cloud)
+{
+  cloud.height = height;
+  cloud.width = width;
+  cloud.is_bigendian = false;
+  cloud.is_dense = false;
+  cloud.point_step = 12;
+  cloud.row_step = cloud.point_step * width;
+  cloud.fields.resize(3);
+  const char* names[3] = { "x", "y", "z" };
+  for (int i = 0; i < 3; ++i)
+  {
+    cloud.fields[i].name = names[i];
+    cloud.fields[i].offset = 4 * i;
+    cloud.fields[i].datatype = sensor_msgs::PointField::FLOAT32;
+    cloud.fields[i].count = 1;
+  }
+  cloud.data.assign(size_t(cloud.row_step) * height, 0);
+  const size_t n = std::min(points.size(), size_t(width) * height);
+  if (n)
+    std::memcpy(cloud.data.data(), points.data(), n * sizeof(CameraPoint));
 }
 
 WorldInfo toWorldInfo(const World& w, unsigned int seed)

@@ -13,16 +13,19 @@
 #include <geometry_msgs/Twist.h>
 #include <nav_msgs/Odometry.h>
 #include <rosgraph_msgs/Clock.h>
+#include <sensor_msgs/JointState.h>
 #include <sensor_msgs/PointCloud2.h>
 #include <tf2_ros/static_transform_broadcaster.h>
 #include <tf2_ros/transform_broadcaster.h>
 #include <visualization_msgs/MarkerArray.h>
 
 #include <cmath>
+#include <deque>
 #include <memory>
 #include <stdexcept>
 #include <thread>
 
+#include "damn_sim/depth_camera.h"
 #include "damn_sim/lidar.h"
 #include "damn_sim/load_world.h"
 #include "damn_sim/node_params.h"
@@ -41,7 +44,8 @@ void param(const ros::NodeHandle& nh, const std::string& name, T& value)
 
 // The one place where every parameter is read and validated; throws std::invalid_argument
 // naming the parameter.
-void loadParams(const ros::NodeHandle& pnh, NodeParams& node, VehicleParams& vehicle, LidarParams& lidar)
+void loadParams(const ros::NodeHandle& pnh, NodeParams& node, VehicleParams& vehicle, LidarParams& lidar,
+                CameraParams& camera)
 {
   if (!pnh.getParam("world", node.world) || node.world.empty())
     throw std::invalid_argument(pnh.resolveName("world") + ": required (path of a world YAML file)");
@@ -137,6 +141,32 @@ void loadParams(const ros::NodeHandle& pnh, NodeParams& node, VehicleParams& veh
   {
     throw std::invalid_argument(pnh.resolveName("") + "/" + e.what());
   }
+
+  const ros::NodeHandle c(pnh, "camera");
+  param(c, "enabled", camera.enabled);
+  param(c, "width", camera.width);
+  param(c, "height", camera.height);
+  param(c, "h_fov", camera.h_fov);
+  param(c, "v_fov", camera.v_fov);
+  param(c, "rate", camera.rate);
+  param(c, "min_range", camera.min_range);
+  param(c, "max_range", camera.max_range);
+  param(c, "noise_stddev", camera.noise_stddev);
+  param(c, "mount_x", camera.mount_x);
+  param(c, "mount_y", camera.mount_y);
+  param(c, "mount_height", camera.mount_height);
+  param(c, "frame", camera.frame);
+  param(c, "pan_joint", camera.pan_joint);
+  param(c, "tilt_joint", camera.tilt_joint);
+  param(c, "max_joint_age", camera.max_joint_age);
+  try
+  {
+    camera.validate();
+  }
+  catch (const std::invalid_argument& e)
+  {
+    throw std::invalid_argument(pnh.resolveName("") + "/" + e.what());
+  }
 }
 
 class SimNode
@@ -144,12 +174,14 @@ class SimNode
 public:
   SimNode(ros::NodeHandle& nh, ros::NodeHandle& pnh)
   {
-    loadParams(pnh, p_, vehicle_params_, lidar_params_);
+    loadParams(pnh, p_, vehicle_params_, lidar_params_, camera_params_);
     const World world = loadWorld(p_.world);
     seed_ = p_.seed >= 0 ? static_cast<unsigned int>(p_.seed) : world.seed;
     sim_.reset(new Simulation(world, vehicle_params_, 1.0 / p_.physics_rate));
     if (lidar_params_.enabled)
       lidar_.reset(new Lidar(lidar_params_, seed_));
+    if (camera_params_.enabled)
+      camera_.reset(new DepthCamera(camera_params_, seed_));
     lidar_in_base_.setIdentity();
     lidar_in_base_.setOrigin(btVector3(lidar_params_.x, lidar_params_.y, lidar_params_.z));
     lidar_in_base_.setRotation(btQuaternion(btVector3(0, 0, 1), lidar_params_.yaw));
@@ -162,6 +194,11 @@ public:
     marker_pub_ = nh.advertise<visualization_msgs::MarkerArray>("damn_sim/markers", 1, true);
     command_sub_ = nh.subscribe("damn/command", 10, &SimNode::onCommand, this, ros::TransportHints().tcpNoDelay());
     twist_sub_ = nh.subscribe("cmd_vel", 10, &SimNode::onTwist, this, ros::TransportHints().tcpNoDelay());
+    if (camera_)
+    {
+      camera_pub_ = nh.advertise<sensor_msgs::PointCloud2>("camera/points", 2);
+      joint_sub_ = nh.subscribe("joint_states", 10, &SimNode::onJointStates, this, ros::TransportHints().tcpNoDelay());
+    }
 
     WorldInfo info = toWorldInfo(world, seed_);
     info.header.frame_id = p_.map_frame;
@@ -169,10 +206,11 @@ public:
     marker_pub_.publish(toMarkers(world, p_.map_frame));
 
     ROS_INFO("damn_sim: world '%s' (%s): %zu obstacles, %zu roads, %zu waypoints; physics %.0f Hz, "
-             "real_time_factor %.2f, lidar %s (%d x %d rays at %.1f Hz), seed %u",
+             "real_time_factor %.2f, lidar %s (%d x %d rays at %.1f Hz), camera %s (%d x %d rays at %.1f Hz), seed %u",
              world.name.c_str(), world.file.c_str(), world.obstacles.size(), world.roads.size(),
              world.waypoints.size(), p_.physics_rate, p_.real_time_factor,
-             lidar_ ? "on" : "off", lidar_params_.beams, lidar_params_.azimuth_samples, lidar_params_.rate, seed_);
+             lidar_ ? "on" : "off", lidar_params_.beams, lidar_params_.azimuth_samples, lidar_params_.rate,
+             camera_ ? "on" : "off", camera_params_.width, camera_params_.height, camera_params_.rate, seed_);
   }
 
   void run()
@@ -193,6 +231,8 @@ public:
     const long clock_every = std::max(1L, std::lround(p_.physics_rate / p_.clock_rate));
     const long odom_every = std::max(1L, std::lround(p_.physics_rate / p_.odom_rate));
     const long lidar_every = std::max(1L, std::lround(p_.physics_rate / lidar_params_.rate));
+    const long camera_every = std::max(1L, std::lround(p_.physics_rate / camera_params_.rate));
+    rememberPose();
     publishClock(ros::Time(0));
     waitForParticipants();
     const ros::WallTime wall_start = ros::WallTime::now();
@@ -214,6 +254,12 @@ public:
         publishOdom(now);
       if (lidar_ && step % lidar_every == 0)
         publishCloud(now);
+      if (camera_)
+      {
+        rememberPose();
+        if (step % camera_every == 0)
+          publishCamera(now);
+      }
       if (p_.max_sim_time > 0 && sim_->time() >= p_.max_sim_time)
       {
         ROS_INFO("damn_sim: max_sim_time %.1f s reached", p_.max_sim_time);
@@ -344,6 +390,79 @@ private:
     cloud_pub_.publish(cloud);
   }
 
+  // The camera's pose needs the vehicle's pose at the joint_states stamp: keep ~1 s of them.
+  void rememberPose()
+  {
+    poses_.emplace_back(sim_->time(), sim_->state().pose);
+    while (poses_.size() > 2 && poses_.front().first < sim_->time() - 1.0)
+      poses_.pop_front();
+  }
+
+  void onJointStates(const sensor_msgs::JointState::ConstPtr& msg)
+  {
+    double pan = NAN, tilt = NAN;
+    for (size_t i = 0; i < msg->name.size() && i < msg->position.size(); ++i)
+    {
+      if (msg->name[i] == camera_params_.pan_joint)
+        pan = msg->position[i];
+      else if (msg->name[i] == camera_params_.tilt_joint)
+        tilt = msg->position[i];
+    }
+    if (!std::isfinite(pan) || !std::isfinite(tilt))
+    {
+      ++bad_joint_states_;
+      ROS_WARN_THROTTLE(1.0, "damn_sim: camera: joint_states without finite %s and %s positions ignored (%lu so far)",
+                        camera_params_.pan_joint.c_str(), camera_params_.tilt_joint.c_str(), bad_joint_states_);
+      return;
+    }
+    pan_ = pan;
+    tilt_ = tilt;
+    joint_stamp_ = msg->header.stamp.isZero() ? ros::Time(sim_->time()) : msg->header.stamp;
+    has_joints_ = true;
+  }
+
+  // One depth frame as the camera saw it at the joint_states stamp (the pan/tilt unit's tf
+  // at that stamp has the same angles), published now (a sensor latency of < 1/rate of the
+  // pan/tilt unit). Nothing is cast without a subscriber or a fresh pan/tilt.
+  void publishCamera(const ros::Time& now)
+  {
+    if (camera_pub_.getNumSubscribers() == 0)
+    {
+      camera_->skip();
+      return;
+    }
+    if (!has_joints_)
+    {
+      camera_->skip();
+      ROS_WARN_THROTTLE(5.0, "damn_sim: camera: no joint_states with %s and %s yet (is the pan/tilt unit running?)",
+                        camera_params_.pan_joint.c_str(), camera_params_.tilt_joint.c_str());
+      return;
+    }
+    const double t = joint_stamp_.toSec();
+    if (now.toSec() - t > camera_params_.max_joint_age || t > now.toSec() + 1e-6)
+    {
+      camera_->skip();
+      ROS_WARN_THROTTLE(1.0, "damn_sim: camera: joint_states stamp %.3f s is not within max_joint_age %.2f s of now "
+                        "(%.3f s): no frame", t, camera_params_.max_joint_age, now.toSec());
+      return;
+    }
+    btTransform base = poses_.back().second;  // the nearest remembered step at or before t
+    for (auto it = poses_.rbegin(); it != poses_.rend(); ++it)
+    {
+      base = it->second;
+      if (it->first <= t + 1e-9)
+        break;
+    }
+    const btTransform sensor = base * DepthCamera::mountTransform(camera_params_, pan_, tilt_);
+    camera_->capture(sim_->collisionWorld(), sensor, kGroundGroup | kObstacleGroup, camera_points_);
+    sensor_msgs::PointCloud2 cloud;
+    cloud.header.stamp = joint_stamp_;
+    cloud.header.frame_id = camera_params_.frame;
+    toPointCloud2(camera_points_, static_cast<uint32_t>(camera_params_.width),
+                  static_cast<uint32_t>(camera_params_.height), cloud);
+    camera_pub_.publish(cloud);
+  }
+
   void publishCollision(const CollisionEvent& ev, const ros::Time& t)
   {
     Collision msg;
@@ -363,6 +482,16 @@ private:
   NodeParams p_;
   VehicleParams vehicle_params_;
   LidarParams lidar_params_;
+  CameraParams camera_params_;
+  std::unique_ptr<DepthCamera> camera_;
+  std::vector<CameraPoint> camera_points_;
+  std::deque<std::pair<double, btTransform>> poses_;
+  double pan_ = 0.0, tilt_ = 0.0;
+  ros::Time joint_stamp_;
+  bool has_joints_ = false;
+  unsigned long bad_joint_states_ = 0;
+  ros::Publisher camera_pub_;
+  ros::Subscriber joint_sub_;
   unsigned int seed_ = 0;
   std::unique_ptr<Simulation> sim_;
   std::unique_ptr<Lidar> lidar_;

@@ -1,5 +1,5 @@
 // Simulated spinning lidar: one sweep = beams x azimuth_samples rays cast with Bullet's
-// ray tests (btCollisionWorld::rayTestSingle) against the ground and the obstacles, in
+// ray tests (ray_cast.h: btCollisionWorld::rayTestSingle) against the ground and the obstacles, in
 // batches: each azimuth column first culls the objects whose bounding box its vertical fan
 // of rays can reach, then casts its beams against those only. The whole sweep is taken at
 // one instant (no motion distortion). Range noise is a deterministic function of the seed,
@@ -12,6 +12,7 @@
 #include <btBulletCollisionCommon.h>
 
 #include "damn_sim/lidar_params.h"
+#include "damn_sim/ray_cast.h"
 
 namespace damn_sim
 {
@@ -41,12 +42,7 @@ public:
   size_t raysPerSweep() const { return size_t(params_.beams) * size_t(params_.azimuth_samples); }
 
 private:
-  struct Target
-  {
-    const btCollisionObject* object;
-    btVector3 aabb_min, aabb_max;
-  };
-  void castColumns(const std::vector<Target>& targets, const btTransform& sensor, int first, int last,
+  void castColumns(const std::vector<RayTarget>& targets, const btTransform& sensor, int first, int last,
                    std::vector<LidarPoint>& out) const;
 
   LidarParams params_;

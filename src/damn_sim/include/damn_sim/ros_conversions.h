@@ -11,6 +11,7 @@
 
 #include <btBulletCollisionCommon.h>
 
+#include "damn_sim/depth_camera.h"
 #include "damn_sim/lidar.h"
 #include "damn_sim/world.h"
 
@@ -20,6 +21,11 @@ geometry_msgs::Transform toTransformMsg(const btTransform& t);
 
 // PointCloud2 with fields x, y, z, intensity (float32) and ring (uint16), point_step 20.
 void toPointCloud2(const std::vector<LidarPoint>& points, sensor_msgs::PointCloud2& cloud);
+
+// Organized PointCloud2 (height rows x width columns, row-major) with fields x, y, z
+// (float32), point_step 12, is_dense false (NaN = no return).
+void toPointCloud2(const std::vector<CameraPoint>& points, uint32_t width, uint32_t height,
+                   sensor_msgs::PointCloud2& cloud);
 
 // The ground-truth world message (header left for the caller).
 WorldInfo toWorldInfo(const World& world, unsigned int seed);
