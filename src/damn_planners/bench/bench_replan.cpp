@@ -78,7 +78,7 @@ int main(int argc, char** argv) {
   int robot = known.index(static_cast<int>(sx / res), static_cast<int>(sy / res));
   dstar.reset(robot, goal);
 
-  std::vector<double> d_ms, a_ms, upd_ms, d_e, a_e;
+  std::vector<double> d_ms, a_ms, upd_ms, d_e, a_e, d_raised, d_rekeyed, d_upd;
   std::uint64_t d_exp = 0, a_exp = 0;
   double d_first = 0, a_first = 0, driven = 0.0;
   int mismatches = 0, replans = 0;
@@ -103,6 +103,7 @@ int main(int argc, char** argv) {
     auto t0 = std::chrono::steady_clock::now();
     dstar.moveStart(robot);
     dstar.cellsChanged(changed);
+    d_upd.push_back(static_cast<double>(dstar.stats().updates));
     auto tc = std::chrono::steady_clock::now();
     const bool ok = dstar.plan();
     auto t1 = std::chrono::steady_clock::now();
@@ -120,6 +121,8 @@ int main(int argc, char** argv) {
     }
     d_exp += dstar.stats().expansions;
     d_e.push_back(static_cast<double>(dstar.stats().expansions));
+    d_raised.push_back(static_cast<double>(dstar.stats().raised));
+    d_rekeyed.push_back(static_cast<double>(dstar.stats().rekeyed));
     a_e.push_back(static_cast<double>(astar.expansions()));
     a_exp += astar.expansions();
     ++replans;
@@ -141,7 +144,8 @@ int main(int argc, char** argv) {
   std::printf("robot drove %.1f m (straight line 150 m) in %d replans; %zu cell updates; cost mismatches D* vs A*: %d\n\n", driven,
               replans, changed_total, mismatches);
   std::printf("median expansions per replan: D* Lite %.0f, A* %.0f\n", percentile(d_e, 0.5), percentile(a_e, 0.5));
-  std::printf("D* Lite median update (cellsChanged) part: %.3f ms\n", percentile(upd_ms, 0.5));
+  std::printf("D* Lite median per replan: cellsChanged %.3f ms, %.0f cells re-evaluated; of the expansions %.0f raised, %.0f re-keyed\n",
+              percentile(upd_ms, 0.5), percentile(d_upd, 0.5), percentile(d_raised, 0.5), percentile(d_rekeyed, 0.5));
   std::printf("| planner | first plan (ms) | median replan (ms) | p99 replan (ms) | total expansions | bytes / cell |\n");
   std::printf("|---|---|---|---|---|---|\n");
   std::printf("| D* Lite | %.1f | %.3f | %.3f | %llu | %.1f |\n", d_first, percentile(d_ms, 0.5), percentile(d_ms, 0.99),

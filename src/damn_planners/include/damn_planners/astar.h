@@ -1,6 +1,7 @@
 #pragma once
-// AStar: a from-scratch A* on a CostGrid (octile heuristic, binary heap with lazy
-// deletion, flat per-cell arrays reset in O(1) by a generation stamp). The baseline the
+// AStar: a from-scratch A* on a CostGrid (octile heuristic, ties to the deeper node, a
+// 4-ary heap with lazy deletion, flat per-cell arrays reset in O(1) by a generation stamp,
+// the grid's bounds-check-free neighbour loop, as DStarLite's). The baseline the
 // D* Lite benchmark compares against: it replans from nothing on every call.
 // Plain C++, no ROS types.
 #include <cstdint>
@@ -25,6 +26,8 @@ class AStar {
     double f, g;
     int cell;
   };
+  void pushEntry(const Entry& e);
+  Entry popMin();
   const CostGrid& grid_;
   std::vector<double> g_;
   std::vector<std::int32_t> parent_;

@@ -10,6 +10,7 @@
 // cuts is lethal. Edges are symmetric, so a search from the goal gives cost-to-goal.
 // Plain C++, no ROS types.
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <string>
@@ -59,21 +60,73 @@ class CostGrid {
   // (scales the admissible octile heuristic).
   double multiplier(Cost c) const { return mult_[c]; }
   double minMultiplier() const { return min_mult_; }
+  // Flat-index offset of the neighbour in direction dir (no bounds check).
+  int offset(int dir) const { return off_[static_cast<std::size_t>(dir)]; }
   // Neighbour of cell i in direction dir, or -1 outside the grid.
   int neighbour(int i, int dir) const {
     const int x = cellX(i) + kDx[static_cast<std::size_t>(dir)], y = cellY(i) + kDy[static_cast<std::size_t>(dir)];
     return inside(x, y) ? index(x, y) : -1;
   }
   // Cost (in cells) of the edge from i to its neighbour n = neighbour(i, dir) >= 0.
-  double edgeCost(int i, int dir, int n) const;
+  double edgeCost(int i, int dir, int n) const { return edgeCost(cells_.data(), i, dir, n); }
+  // The same on another cell array of this grid's shape (a planner's own copy of the map).
+  double edgeCost(const Cost* cells, int i, int dir, int n) const {
+    const Cost a = cells[i], b = cells[n];
+    if (a == kLethal || b == kLethal) return kInf;
+    if (dir & 1) {  // diagonal: no cutting a lethal corner
+      if (cells[i + kDx[static_cast<std::size_t>(dir)]] == kLethal || cells[i + kDy[static_cast<std::size_t>(dir)] * w_] == kLethal)
+        return kInf;
+      return diag_half_[a] + diag_half_[b];
+    }
+    return half_[a] + half_[b];
+  }
+  // Calls f(dir, n, cost) for every finite-cost edge from cell i = index(x, y) on `cells`
+  // (this grid's shape): the inner loop of every search here. Interior cells (all but the
+  // border) take a path without bounds checks, divisions or multiplications.
+  template <class F>
+  void forEachEdge(const Cost* cells, int i, int x, int y, F&& f) const {
+    const Cost a = cells[i];
+    if (a == kLethal) return;
+    const double ha = half_[a], da = diag_half_[a];
+    const bool interior = x > 0 && y > 0 && x < w_ - 1 && y < h_ - 1;
+    // Orthogonal neighbours first: a lethal one also blocks the two diagonals beside it.
+    bool open[8];
+    for (int d = 0; d < 8; d += 2) {
+      const std::size_t du = static_cast<std::size_t>(d);
+      open[d] = false;
+      if (!interior && !inside(x + kDx[du], y + kDy[du])) continue;
+      const int n = i + off_[du];
+      const Cost b = cells[n];
+      if (b == kLethal) continue;
+      open[d] = true;
+      f(d, n, ha + half_[b]);
+    }
+    for (int d = 1; d < 8; d += 2) {
+      if (!open[d - 1] || !open[(d + 1) & 7]) continue;  // corner cell lethal or outside
+      const int n = i + off_[static_cast<std::size_t>(d)];
+      const Cost b = cells[n];
+      if (b == kLethal) continue;
+      f(d, n, da + diag_half_[b]);
+    }
+  }
+  template <class F>
+  void forEachEdge(int i, int x, int y, F&& f) const { forEachEdge(cells_.data(), i, x, y, f); }
   // Octile distance between two cells times minMultiplier(): a consistent heuristic.
-  double heuristic(int a, int b) const;
+  double heuristic(int a, int b) const { return heuristic(cellX(a), cellY(a), cellX(b), cellY(b)); }
+  double heuristic(int ax, int ay, int bx, int by) const {
+    const int dx = ax > bx ? ax - bx : bx - ax, dy = ay > by ? ay - by : by - ay;
+    return dx < dy ? h_diag_ * dx + h_straight_ * (dy - dx) : h_diag_ * dy + h_straight_ * (dx - dy);
+  }
 
  private:
   int w_, h_;
   std::vector<Cost> cells_;
   std::array<double, 256> mult_{};
-  double min_mult_ = 1.0;
+  // Half the orthogonal / diagonal edge cost contributed by a cell of each cost (kInf for
+  // lethal): an edge costs the sum of its two ends' halves, the same sum in both directions.
+  std::array<double, 256> half_{}, diag_half_{};
+  std::array<int, 8> off_{};
+  double min_mult_ = 1.0, h_straight_ = 1.0, h_diag_ = M_SQRT2;
 };
 
 }  // namespace damn_planners

@@ -9,7 +9,8 @@
 //   - plan(): ComputeShortestPath until the start and every target cell (setTargets: e.g.
 //     the cells the behavior will query) have exact costs; only as much of the grid as
 //     that needs is expanded.
-// Flat per-cell arrays (g, rhs, heap position, a visit stamp) and an IndexedHeap.
+// Flat per-cell arrays (g and rhs side by side, the heap position, the planner's own copy of
+// the cell costs, so that cellsChanged() knows the old edge costs) and an IndexedHeap.
 // Costs are in cells (multiply by the resolution for metres). Plain C++, no ROS types.
 #include <cstdint>
 #include <string>
@@ -21,7 +22,9 @@
 namespace damn_planners {
 
 struct PlanStats {
-  std::uint64_t expansions = 0;  // vertices popped and expanded by the last plan()
+  std::uint64_t expansions = 0;  // vertices popped by the last plan(): settled + raised + re-keyed
+  std::uint64_t raised = 0;      // of which underconsistent (g raised to infinity)
+  std::uint64_t rekeyed = 0;     // of which only re-queued with their current key (k_m shift)
   std::uint64_t updates = 0;     // vertices re-evaluated by cellsChanged() since the last plan()
 };
 
@@ -34,10 +37,14 @@ class DStarLite {
   void reset(int start, int goal);
   // The robot is now at `start`.
   void moveStart(int start);
-  // The grid's cost changed at these cells (duplicates are fine).
+  // The grid's cost changed at these cells (duplicates and unchanged cells are fine). The
+  // planner plans on its own copy of the costs, taken at reset() and updated here: a
+  // changed cell it is not told of stays at its old cost. Fig. 4's edge-cost update: an
+  // edge that got cheaper can only lower its tail's rhs; one that got dearer matters only if
+  // the tail's rhs came through it.
   void cellsChanged(const std::vector<int>& cells);
   // Cells whose cost-to-goal must be exact after plan() (in addition to the start).
-  void setTargets(const std::vector<int>& cells) { targets_ = cells; }
+  void setTargets(const std::vector<int>& cells);
   // ComputeShortestPath. Returns true if the goal is reachable from the start.
   bool plan();
 
@@ -46,11 +53,11 @@ class DStarLite {
   int goal() const { return goal_; }
   // Cost-to-goal of a cell (cells); exact for the start and the targets after plan(),
   // and for every cell exact() says; kInf if unreachable.
-  double costToGoal(int cell) const { return g_[static_cast<std::size_t>(cell)]; }
-  double rhs(int cell) const { return rhs_[static_cast<std::size_t>(cell)]; }
+  double costToGoal(int cell) const { return node_[static_cast<std::size_t>(cell)].g; }
+  double rhs(int cell) const { return node_[static_cast<std::size_t>(cell)].rhs; }
   // Locally consistent and not above the queue's top key: the g-value is the true cost.
   bool exact(int cell) const;
-  bool reachable() const { return g_[static_cast<std::size_t>(start_)] < kInf; }
+  bool reachable() const { return node_[static_cast<std::size_t>(start_)].g < kInf; }
   // The path start .. goal following the cheapest edge + g; false if unreachable.
   bool path(std::vector<int>* cells) const;
   const PlanStats& stats() const { return stats_; }
@@ -63,20 +70,31 @@ class DStarLite {
   std::string checkInvariants() const;
 
  private:
-  Key calculateKey(int s) const;
-  double bestRhs(int s) const;
-  void updateVertex(int s);
-  bool satisfied(int s) const;
+  struct Node {
+    double g, rhs;
+  };
+  struct Target {
+    int cell, x, y;
+  };
+  Key calculateKey(int s, int x, int y) const {
+    const Node& n = node_[static_cast<std::size_t>(s)];
+    const double m = n.g < n.rhs ? n.g : n.rhs;
+    return {m + grid_.heuristic(sx_, sy_, x, y) + km_, m};
+  }
+  double bestRhs(int s, int x, int y) const;
+  void updateVertex(int s, int x, int y);
+  bool satisfied(int s, int x, int y) const;
   bool needsWork();
+  void shiftKeys();
 
   const CostGrid& grid_;
-  std::vector<double> g_, rhs_;
-  std::vector<std::uint32_t> stamp_;
-  std::uint32_t stamp_now_ = 0;
+  const int w_;
+  std::vector<Node> node_;
+  std::vector<Cost> cells_;  // the costs planned on (reset / cellsChanged)
   IndexedHeap open_;
-  std::vector<int> targets_;
+  std::vector<Target> targets_;
   std::size_t next_target_ = 0;
-  int start_ = -1, goal_ = -1, last_ = -1;
+  int start_ = -1, goal_ = -1, last_ = -1, sx_ = 0, sy_ = 0;
   double km_ = 0.0;
   PlanStats stats_;
   std::uint64_t total_expansions_ = 0;

@@ -1,7 +1,9 @@
 #pragma once
-// A binary min-heap of grid cells with decrease/increase-key and removal, indexed by a
+// A 4-ary min-heap of grid cells with decrease/increase-key and removal, indexed by a
 // flat per-cell position array (no hash maps): push, update, remove and pop are O(log n),
 // contains and top O(1). Keys are (k1, k2) pairs compared lexicographically (D* Lite).
+// Four children per node: half the depth of a binary heap, and the four children of a node
+// are adjacent in memory (sift-down compares them in one or two cache lines).
 #include <cstdint>
 #include <utility>
 #include <vector>
@@ -71,7 +73,7 @@ class IndexedHeap {
   void up(std::size_t i) {
     const Entry e = heap_[i];
     while (i > 0) {
-      const std::size_t parent = (i - 1) / 2;
+      const std::size_t parent = (i - 1) / 4;
       if (!(e.key < heap_[parent].key)) break;
       place(i, heap_[parent]);
       i = parent;
@@ -82,9 +84,12 @@ class IndexedHeap {
     const Entry e = heap_[i];
     const std::size_t n = heap_.size();
     for (;;) {
-      std::size_t c = 2 * i + 1;
-      if (c >= n) break;
-      if (c + 1 < n && heap_[c + 1].key < heap_[c].key) ++c;
+      const std::size_t first = 4 * i + 1;
+      if (first >= n) break;
+      std::size_t c = first;
+      const std::size_t last = first + 4 < n ? first + 4 : n;
+      for (std::size_t k = first + 1; k < last; ++k)
+        if (heap_[k].key < heap_[c].key) c = k;
       if (!(heap_[c].key < e.key)) break;
       place(i, heap_[c]);
       i = c;

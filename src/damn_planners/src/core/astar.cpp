@@ -20,18 +20,16 @@ double AStar::search(int start, int goal, std::vector<int>* path) {
     std::fill(closed_.begin(), closed_.end(), 0);
     generation_ = 1;
   }
-  // Min-heap on f, ties to the larger g (deeper first).
-  const auto worse = [](const Entry& a, const Entry& b) { return a.f > b.f || (a.f == b.f && a.g < b.g); };
   heap_.clear();
   const std::size_t si = static_cast<std::size_t>(start);
   g_[si] = 0.0;
   parent_[si] = -1;
   seen_[si] = generation_;
+  const int w = grid_.width(), gx = goal % w, gy = goal / w;
+  const Cost* cells = grid_.cells().data();
   heap_.push_back({grid_.heuristic(start, goal), 0.0, start});
   while (!heap_.empty()) {
-    std::pop_heap(heap_.begin(), heap_.end(), worse);
-    const Entry e = heap_.back();
-    heap_.pop_back();
+    const Entry e = popMin();
     const std::size_t ui = static_cast<std::size_t>(e.cell);
     if (closed_[ui] == generation_ || e.g > g_[ui]) continue;  // stale entry
     closed_[ui] = generation_;
@@ -43,24 +41,64 @@ double AStar::search(int start, int goal, std::vector<int>* path) {
       }
       return e.g;
     }
-    for (int d = 0; d < 8; ++d) {
-      const int n = grid_.neighbour(e.cell, d);
-      if (n < 0) continue;
+    const int ux = e.cell % w, uy = e.cell / w;
+    grid_.forEachEdge(cells, e.cell, ux, uy, [&](int d, int n, double c) {
       const std::size_t ni = static_cast<std::size_t>(n);
-      if (closed_[ni] == generation_) continue;
-      const double c = grid_.edgeCost(e.cell, d, n);
-      if (c == kInf) continue;
+      if (closed_[ni] == generation_) return;
       const double g = e.g + c;
       if (seen_[ni] != generation_ || g < g_[ni]) {
         seen_[ni] = generation_;
         g_[ni] = g;
         parent_[ni] = e.cell;
-        heap_.push_back({g + grid_.heuristic(n, goal), g, n});
-        std::push_heap(heap_.begin(), heap_.end(), worse);
+        const double h = grid_.heuristic(ux + CostGrid::kDx[static_cast<std::size_t>(d)], uy + CostGrid::kDy[static_cast<std::size_t>(d)], gx, gy);
+        pushEntry({g + h, g, n});
       }
-    }
+    });
   }
   return kInf;
+}
+
+// A 4-ary min-heap on f, ties to the larger g (deeper first); stale entries stay in it
+// (lazy deletion) and are skipped when popped.
+namespace {
+template <class E>
+bool before(const E& a, const E& b) {
+  return a.f < b.f || (a.f == b.f && a.g > b.g);
+}
+}  // namespace
+
+void AStar::pushEntry(const Entry& e) {
+  std::size_t i = heap_.size();
+  heap_.push_back(e);
+  while (i > 0) {
+    const std::size_t parent = (i - 1) / 4;
+    if (!before(e, heap_[parent])) break;
+    heap_[i] = heap_[parent];
+    i = parent;
+  }
+  heap_[i] = e;
+}
+
+AStar::Entry AStar::popMin() {
+  const Entry top = heap_.front();
+  const Entry e = heap_.back();
+  heap_.pop_back();
+  const std::size_t n = heap_.size();
+  if (n == 0) return top;
+  std::size_t i = 0;
+  for (;;) {
+    const std::size_t first = 4 * i + 1;
+    if (first >= n) break;
+    std::size_t c = first;
+    const std::size_t last = first + 4 < n ? first + 4 : n;
+    for (std::size_t k = first + 1; k < last; ++k)
+      if (before(heap_[k], heap_[c])) c = k;
+    if (!before(heap_[c], e)) break;
+    heap_[i] = heap_[c];
+    i = c;
+  }
+  heap_[i] = e;
+  return top;
 }
 
 std::size_t AStar::bytes() const {

@@ -25,24 +25,14 @@ CostGrid::CostGrid(int width, int height, const CostGridParams& params, Cost fil
   mult_[kLethal] = kInf;
   mult_[kUnknown] = 1.0 + params.unknown_cost;
   min_mult_ = std::min(1.0, mult_[kUnknown]);
-}
-
-double CostGrid::edgeCost(int i, int dir, int n) const {
-  const double mi = mult_[at(i)], mn = mult_[at(n)];
-  if (std::isinf(mi) || std::isinf(mn)) return kInf;
-  if (dir & 1) {  // diagonal: no cutting a lethal corner
-    const int x = cellX(i), y = cellY(i);
-    if (lethal(index(x + kDx[static_cast<std::size_t>(dir)], y)) || lethal(index(x, y + kDy[static_cast<std::size_t>(dir)])))
-      return kInf;
-    return M_SQRT2 * 0.5 * (mi + mn);
+  for (std::size_t c = 0; c < 256; ++c) {
+    half_[c] = 0.5 * mult_[c];
+    diag_half_[c] = M_SQRT1_2 * mult_[c];
   }
-  return 0.5 * (mi + mn);
-}
-
-double CostGrid::heuristic(int a, int b) const {
-  const int dx = std::abs(cellX(a) - cellX(b)), dy = std::abs(cellY(a) - cellY(b));
-  const int lo = std::min(dx, dy), hi = std::max(dx, dy);
-  return min_mult_ * ((M_SQRT2 - 1.0) * lo + hi);
+  // The cheapest straight and diagonal steps (no rounding can make an edge cheaper).
+  h_straight_ = 2 * *std::min_element(half_.begin(), half_.end());
+  h_diag_ = 2 * *std::min_element(diag_half_.begin(), diag_half_.end());
+  for (std::size_t d = 0; d < 8; ++d) off_[d] = kDy[d] * width + kDx[d];
 }
 
 }  // namespace damn_planners
