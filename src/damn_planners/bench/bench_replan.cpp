@@ -143,9 +143,22 @@ int main(int argc, char** argv) {
               res, density, seed, sense, step_m);
   std::printf("robot drove %.1f m (straight line 150 m) in %d replans; %zu cell updates; cost mismatches D* vs A*: %d\n\n", driven,
               replans, changed_total, mismatches);
-  std::printf("median expansions per replan: D* Lite %.0f, A* %.0f\n", percentile(d_e, 0.5), percentile(a_e, 0.5));
-  std::printf("D* Lite median per replan: cellsChanged %.3f ms, %.0f cells re-evaluated; of the expansions %.0f raised, %.0f re-keyed\n",
-              percentile(upd_ms, 0.5), percentile(d_upd, 0.5), percentile(d_raised, 0.5), percentile(d_rekeyed, 0.5));
+  std::printf("median expansions per replan: D* Lite %.0f, A* %.0f (ratio %.1f)\n", percentile(d_e, 0.5), percentile(a_e, 0.5),
+              percentile(a_e, 0.5) / std::max(1.0, percentile(d_e, 0.5)));
+  {  // cost of one expansion over all replans after the first: time / expansions
+    double d_sum = 0, u_sum = 0, a_sum = 0, de = 0, ae = 0;
+    for (std::size_t i = 0; i < d_ms.size(); ++i) {
+      d_sum += d_ms[i];
+      u_sum += upd_ms[i];
+      a_sum += a_ms[i];
+      de += d_e[i + 1];
+      ae += a_e[i + 1];
+    }
+    std::printf("ns per expansion (replans after the first): D* Lite %.0f (%.0f without cellsChanged), A* %.0f\n", 1e6 * d_sum / de,
+                1e6 * (d_sum - u_sum) / de, 1e6 * a_sum / ae);
+  }
+  std::printf("D* Lite median per replan: cellsChanged %.3f ms, %.0f cells re-evaluated; of the expansions %.0f raised, %.0f re-keyed; queue %zu at the end\n",
+              percentile(upd_ms, 0.5), percentile(d_upd, 0.5), percentile(d_raised, 0.5), percentile(d_rekeyed, 0.5), dstar.queueSize());
   std::printf("| planner | first plan (ms) | median replan (ms) | p99 replan (ms) | total expansions | bytes / cell |\n");
   std::printf("|---|---|---|---|---|---|\n");
   std::printf("| D* Lite | %.1f | %.3f | %.3f | %llu | %.1f |\n", d_first, percentile(d_ms, 0.5), percentile(d_ms, 0.99),

@@ -117,7 +117,7 @@ TEST(DStarLite, OpenGridCostIsOctileDistance) {
   DStarLite planner(grid);
   planner.reset(grid.index(2, 3), grid.index(40, 20));
   ASSERT_TRUE(planner.plan());
-  EXPECT_NEAR(planner.costToGoal(grid.index(2, 3)), 17 * M_SQRT2 + 21, 1e-9);
+  EXPECT_NEAR(planner.costToGoal(grid.index(2, 3)), 17 * M_SQRT2 + 21, 1e-6);  // edge costs are rounded to 2^-24 cell
   std::vector<int> path;
   ASSERT_TRUE(planner.path(&path));
   EXPECT_EQ(path.size(), 39u);  // max(dx, dy) + 1 cells

@@ -8,6 +8,10 @@
 // The edge between 8-neighbours a and b costs len * (m(a) + m(b)) / 2 in cells (len = 1 or
 // sqrt 2), infinite if either end is lethal or, for a diagonal, if either corner cell it
 // cuts is lethal. Edges are symmetric, so a search from the goal gives cost-to-goal.
+// Each end's half of an edge cost is rounded to a multiple of kCostQuantum (2^-24 cell, an
+// error below 1e-7 cell per edge): sums of such costs below 2^29 cells (any path on a
+// 25 M cell grid) are exact in a double, so equal path costs and equal D* Lite keys
+// compare equal whatever the order of the additions (ties can be broken deliberately).
 // Plain C++, no ROS types.
 #include <array>
 #include <cmath>
@@ -24,6 +28,7 @@ constexpr Cost kMaxWeighted = 253;
 constexpr Cost kLethal = 254;
 constexpr Cost kUnknown = 255;
 constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kCostQuantum = 1.0 / (1 << 24);  // cells
 
 struct CostGridParams {
   double cost_weight = 4.0;   // multiplier of a cell at cost 253 is 1 + cost_weight (>= 0)
@@ -111,7 +116,9 @@ class CostGrid {
   }
   template <class F>
   void forEachEdge(int i, int x, int y, F&& f) const { forEachEdge(cells_.data(), i, x, y, f); }
-  // Octile distance between two cells times minMultiplier(): a consistent heuristic.
+  // Octile distance between two cells with the cheapest straight and diagonal edge costs
+  // (about minMultiplier() times the octile distance): a consistent heuristic, exact (a
+  // multiple of kCostQuantum) like the edge costs.
   double heuristic(int a, int b) const { return heuristic(cellX(a), cellY(a), cellX(b), cellY(b)); }
   double heuristic(int ax, int ay, int bx, int by) const {
     const int dx = ax > bx ? ax - bx : bx - ax, dy = ay > by ? ay - by : by - ay;

@@ -25,9 +25,12 @@ CostGrid::CostGrid(int width, int height, const CostGridParams& params, Cost fil
   mult_[kLethal] = kInf;
   mult_[kUnknown] = 1.0 + params.unknown_cost;
   min_mult_ = std::min(1.0, mult_[kUnknown]);
+  // Half-costs rounded to multiples of kCostQuantum: every sum of them (a path cost, a key)
+  // is then exact in a double, so that ties are ties (see cost_grid.h).
+  const auto quantize = [](double v) { return std::isinf(v) ? v : std::round(v / kCostQuantum) * kCostQuantum; };
   for (std::size_t c = 0; c < 256; ++c) {
-    half_[c] = 0.5 * mult_[c];
-    diag_half_[c] = M_SQRT1_2 * mult_[c];
+    half_[c] = quantize(0.5 * mult_[c]);
+    diag_half_[c] = quantize(M_SQRT1_2 * mult_[c]);
   }
   // The cheapest straight and diagonal steps (no rounding can make an edge cheaper).
   h_straight_ = 2 * *std::min_element(half_.begin(), half_.end());

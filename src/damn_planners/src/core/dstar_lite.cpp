@@ -23,7 +23,7 @@ void DStarLite::reset(int start, int goal) {
   km_ = 0.0;
   next_target_ = 0;
   node_[static_cast<std::size_t>(goal)].rhs = 0.0;
-  open_.push(goal, {grid_.heuristic(start, goal), 0.0});
+  open_.push(goal, calculateKey(goal, grid_.cellX(goal), grid_.cellY(goal)));
   stats_ = {};
 }
 
@@ -57,7 +57,7 @@ double DStarLite::bestRhs(int s, int x, int y) const {
   return best;
 }
 
-void DStarLite::updateVertex(int s, int x, int y) {
+inline void DStarLite::updateVertex(int s, int x, int y) {
   const Node& n = node_[static_cast<std::size_t>(s)];
   if (n.g != n.rhs) open_.push(s, calculateKey(s, x, y));
   else open_.remove(s);
@@ -150,23 +150,20 @@ void DStarLite::cellsChanged(const std::vector<int>& cells) {
 }
 
 namespace {
-// A consistent cell's g is final once its key is below the queue's top key. Keys that tie
-// in k1 are common (sums of sqrt(2) steps and octile heuristics) and rounding can flip
-// them, or leave a queued key a hair above its true value after the start moved: a k1
-// within rounding error of the top's counts as not yet below it, so the search expands
-// the whole tie first.
-bool keyBelow(const Key& a, const Key& top) { return a.k1 < top.k1 - 1e-9 * std::max(1.0, std::abs(top.k1)); }
+// A consistent cell's g is final once its key is not above the queue's top key (the costs
+// and keys are exact, see CostGrid, so a tie is a tie).
+bool keyNotAbove(const Key& a, const Key& top) { return !(top < a); }
 }  // namespace
 
 bool DStarLite::exact(int cell) const {
   const Node& n = node_[static_cast<std::size_t>(cell)];
   if (n.g != n.rhs) return false;
-  return open_.empty() || keyBelow(calculateKey(cell, grid_.cellX(cell), grid_.cellY(cell)), open_.topKey());
+  return open_.empty() || keyNotAbove(calculateKey(cell, grid_.cellX(cell), grid_.cellY(cell)), open_.topKey());
 }
 
 bool DStarLite::satisfied(int s, int x, int y) const {
   const Node& n = node_[static_cast<std::size_t>(s)];
-  return n.g == n.rhs && keyBelow(calculateKey(s, x, y), open_.topKey());
+  return n.g == n.rhs && keyNotAbove(calculateKey(s, x, y), open_.topKey());
 }
 
 bool DStarLite::needsWork() {
