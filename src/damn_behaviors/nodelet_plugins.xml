@@ -20,4 +20,13 @@
   <class name="damn_behaviors/AvoidLookingAtObstacles" type="damn_behaviors::AvoidLookingAtObstaclesNodelet" base_class_type="nodelet::Nodelet">
     <description>Field of regard: negative ground votes on the remembered obstacle cells on the commanded arc, which make the direction of travel impassable.</description>
   </class>
+  <class name="damn_behaviors/LookAtFrontier" type="damn_behaviors::LookAtFrontierNodelet" base_class_type="nodelet::Nodelet">
+    <description>Field of regard: positive ground votes on unmapped cells next to mapped ones ahead (the camera coverage grid): look where the map can grow.</description>
+  </class>
+  <class name="damn_behaviors/LookAlongArc" type="damn_behaviors::LookAlongArcNodelet" base_class_type="nodelet::Nodelet">
+    <description>Field of regard: a positive ground strip along the arc the turn arbiter is choosing (damn/turn/state).</description>
+  </class>
+  <class name="damn_behaviors/CameraCoverage" type="damn_behaviors::CameraCoverageNodelet" base_class_type="nodelet::Nodelet">
+    <description>Not a behavior: the grid of cells the cameras have mapped (camera point clouds), as nav_msgs/OccupancyGrid camera/coverage.</description>
+  </class>
 </library>

@@ -53,6 +53,27 @@ bool arcCoordinates(double k, double x, double y, double* s, double* d);
 void impassableObstacles(const AvoidObstaclesParams& p, double k, const std::vector<Point2>& base_points,
                          std::vector<std::size_t>* selected);
 
+// LookAlongArc: the ground the vehicle is about to drive over, as the turn arbiter chooses
+// it: a strip of half_width either side of the arc of the chosen curvature, from
+// min_distance to lookahead of arc length (plus speed * lookahead_time), positive vote.
+struct LookAlongArcParams {
+  // The arbiter scores a footprint by its mean vote, so a strip that starts close would
+  // pull the cameras down onto the small near footprints: it starts where stopping matters.
+  double lookahead = 12.0;       // m of arc length at standstill, > min_distance
+  double lookahead_time = 1.0;   // s, lookahead grows by speed * this, >= 0
+  double max_lookahead = 16.0;   // m, upper bound of the lookahead, >= lookahead
+  double min_distance = 6.0;     // m of arc length where the strip starts, >= 0
+  double half_width = 2.5;       // m, > 0
+  double vote = 1.0;             // (0, 1]
+  int segments = 8;              // polygon edges along each side, 1 .. 64
+
+  std::string check() const;
+};
+
+// The strip (counter-clockwise polygon, 2 * (segments + 1) vertices) for curvature k at
+// speed v (m/s) in the frame of `vehicle`'s parent (e.g. odom). Arcs are cut at a half turn.
+std::vector<Point2> arcStripPolygon(const LookAlongArcParams& p, double k, double v, const Pose2D& vehicle);
+
 // A cell patch as damn_msgs/GroundVotes carries it: cell (i, j) is the square of side
 // `resolution` centred on origin + (i, j) * resolution; votes row-major, i fastest, NaN = no vote.
 struct VotePatch {

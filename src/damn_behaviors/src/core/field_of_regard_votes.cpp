@@ -29,6 +29,40 @@ std::string AvoidObstaclesParams::check() const {
   return "";
 }
 
+std::string LookAlongArcParams::check() const {
+  if (!(std::isfinite(min_distance) && min_distance >= 0.0)) return "min_distance: must be >= 0 m";
+  if (!(std::isfinite(lookahead) && lookahead > min_distance)) return "lookahead: must be > min_distance";
+  if (!(std::isfinite(lookahead_time) && lookahead_time >= 0.0)) return "lookahead_time: must be >= 0 s";
+  if (!(std::isfinite(max_lookahead) && max_lookahead >= lookahead)) return "max_lookahead: must be >= lookahead";
+  if (!finitePositive(half_width)) return "half_width: must be > 0 m";
+  if (!(std::isfinite(vote) && vote > 0.0 && vote <= 1.0)) return "vote: must be in (0, 1]";
+  if (segments < 1 || segments > 64) return "segments: must be between 1 and 64";
+  return "";
+}
+
+std::vector<Point2> arcStripPolygon(const LookAlongArcParams& p, double k, double v, const Pose2D& vehicle) {
+  std::vector<Point2> poly;
+  if (!std::isfinite(k)) return poly;
+  double s1 = std::min(p.max_lookahead, p.lookahead + std::max(0.0, std::isfinite(v) ? v : 0.0) * p.lookahead_time);
+  if (std::abs(k) > 1e-9) s1 = std::min(s1, M_PI / std::abs(k));  // at most a half turn
+  const double s0 = std::min(p.min_distance, 0.5 * s1);
+  std::vector<Point2> left, right;
+  for (int i = 0; i <= p.segments; ++i) {
+    const double s = s0 + (s1 - s0) * i / p.segments;
+    const Pose2D a = arcPose(k, s);
+    const double nx = -std::sin(a.yaw), ny = std::cos(a.yaw);  // left normal
+    double x, y;
+    toParent(vehicle, a.x + p.half_width * nx, a.y + p.half_width * ny, &x, &y);
+    left.push_back({static_cast<float>(x), static_cast<float>(y)});
+    toParent(vehicle, a.x - p.half_width * nx, a.y - p.half_width * ny, &x, &y);
+    right.push_back({static_cast<float>(x), static_cast<float>(y)});
+  }
+  // Counter-clockwise: out along the right side, back along the left.
+  poly = right;
+  poly.insert(poly.end(), left.rbegin(), left.rend());
+  return poly;
+}
+
 Point2 lookAtGoalCentre(const LookAtGoalParams& p, const Pose2D& vehicle, double goal_x, double goal_y) {
   const double dx = goal_x - vehicle.x, dy = goal_y - vehicle.y, d = std::hypot(dx, dy);
   if (d <= p.max_distance) return {static_cast<float>(goal_x), static_cast<float>(goal_y)};

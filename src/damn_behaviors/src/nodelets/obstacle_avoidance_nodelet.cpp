@@ -1,5 +1,5 @@
-// damn_behaviors/ObstacleAvoidance (paper, sec. 2.2, Figure 4): obstacle points from any
-// PointCloud2 (via tf2, cloud_obstacles.h), ground removed, remembered in the odom frame as the vehicle
+// damn_behaviors/ObstacleAvoidance (paper, sec. 2.2, Figure 4): obstacle points from one or
+// more PointCloud2 topics (~clouds, any frame, via tf2, cloud_obstacles.h), ground removed, remembered in the odom frame as the vehicle
 // moves; each cycle every candidate arc is evaluated for free distance and voted on
 // (core: obstacle_memory.h, arc_evaluator.h, obstacle_votes.h).
 #include <pluginlib/class_list_macros.hpp>
@@ -29,6 +29,7 @@ class ObstacleAvoidanceNodelet : public Behavior {
     readParam(pnh, "memory/max_age", &memory_params_.max_age);
     readParam(pnh, "memory/radius", &memory_params_.radius);
     cloud_.configure(pnh, "odom_frame", "odom");  // ~ground, ~voxel, ~max_range, ... (cloud_obstacles.h)
+    readCloudTopics(pnh);
     if (!(memory_params_.resolution > 0)) failParam("memory/resolution", "must be > 0 m");
     if (memory_params_.max_age < 0) failParam("memory/max_age", "must be >= 0 s");
 
@@ -42,13 +43,37 @@ class ObstacleAvoidanceNodelet : public Behavior {
       reportBadInput(s, r);
     });
     vehicle_.subscribe(nh, &mutex(), [this](const std::string& s, const std::string& r) { reportBadInput(s, r); });
-    cloud_sub_ = nh.subscribe("points", 2, &ObstacleAvoidanceNodelet::onCloud, this);
+    for (const std::string& topic : cloud_topics_)
+      cloud_subs_.push_back(nh.subscribe(topic, 2, &ObstacleAvoidanceNodelet::onCloud, this));
+  }
+
+  // ~clouds: the PointCloud2 topics that feed the one obstacle memory (e.g. the lidar and
+  // the pan/tilt camera); default ["points"].
+  void readCloudTopics(const ros::NodeHandle& pnh) {
+    using damn_arbiter::failParam;
+    if (!pnh.hasParam("clouds")) return;
+    XmlRpc::XmlRpcValue v;
+    pnh.getParam("clouds", v);
+    if (v.getType() != XmlRpc::XmlRpcValue::TypeArray || v.size() == 0)
+      failParam("clouds", "must be a non-empty list of topic names");
+    cloud_topics_.clear();
+    for (int i = 0; i < v.size(); ++i) {
+      if (v[i].getType() != XmlRpc::XmlRpcValue::TypeString || static_cast<std::string>(v[i]).empty())
+        failParam("clouds", "entry " + std::to_string(i) + " must be a non-empty topic name");
+      const std::string topic = static_cast<std::string>(v[i]);
+      if (std::find(cloud_topics_.begin(), cloud_topics_.end(), topic) != cloud_topics_.end())
+        failParam("clouds", "topic '" + topic + "' is listed twice");
+      cloud_topics_.push_back(topic);
+    }
   }
 
   void onCloud(const sensor_msgs::PointCloud2::ConstPtr& msg) {
     const auto t0 = std::chrono::steady_clock::now();
     std::vector<Point2> obstacles;  // odom frame
-    if (!cloud_.process(*msg, &obstacles)) return;
+    {
+      std::lock_guard<std::mutex> cloud_lock(cloud_mutex_);  // several topics, one front end
+      if (!cloud_.process(*msg, &obstacles)) return;
+    }
     std::lock_guard<std::mutex> lock(mutex());
     memory_->insert(obstacles, msg->header.stamp.toSec());
     last_cloud_ = msg->header.stamp;
@@ -96,12 +121,14 @@ class ObstacleAvoidanceNodelet : public Behavior {
   ArcEvaluatorParams arc_;
   ObstacleVoteParams votes_;
   ObstacleMemoryParams memory_params_;
-  CloudObstacles cloud_;  // only touched by onCloud (one subscriber thread) after setup
+  CloudObstacles cloud_;  // only touched by onCloud (under cloud_mutex_) after setup
+  std::mutex cloud_mutex_;
+  std::vector<std::string> cloud_topics_{"points"};
+  std::vector<ros::Subscriber> cloud_subs_;
   Space *turn_ = nullptr, *speed_ = nullptr;
   std::unique_ptr<ArcEvaluator> evaluator_;
   std::unique_ptr<ObstacleMemory> memory_;
   VehicleState vehicle_;
-  ros::Subscriber cloud_sub_;
   ros::Time last_cloud_;
   std::size_t last_obstacles_ = 0;
   std::vector<Point2> odom_points_, base_points_;

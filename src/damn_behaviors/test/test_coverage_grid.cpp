@@ -1,0 +1,182 @@
+// Coverage grid (what the cameras mapped), frontier cells, and the look-along-arc strip.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "damn_behaviors/coverage_grid.h"
+#include "damn_behaviors/field_of_regard_votes.h"
+
+using namespace damn_behaviors;
+
+namespace {
+const float kNaN = std::numeric_limits<float>::quiet_NaN();
+
+double polygonArea(const std::vector<Point2>& poly) {
+  double a = 0.0;
+  for (std::size_t i = 0; i < poly.size(); ++i) {
+    const Point2& p = poly[i];
+    const Point2& q = poly[(i + 1) % poly.size()];
+    a += 0.5 * (p.x * q.y - q.x * p.y);
+  }
+  return a;
+}
+}  // namespace
+
+TEST(CoverageGrid, ReturnsMarkTheirCellsAndRangeIsLimited) {
+  CoverageParams p;
+  p.resolution = 0.5;
+  p.max_range = 10.0;
+  CoverageGrid g(p);
+  const std::vector<Point3> pts = {{2.1f, 0.2f, 0.0f}, {2.2f, 0.3f, 0.0f}, {5.0f, -1.0f, 0.8f}, {kNaN, 0, 0}, {20.0f, 0.0f, 0.0f}};
+  EXPECT_EQ(g.insert(pts, 5, 1, 0.0, 0.0), 2u);  // two points share a cell; NaN and 20 m are ignored
+  EXPECT_TRUE(g.mapped(2.0, 0.0));
+  EXPECT_TRUE(g.mapped(5.2, -0.8));
+  EXPECT_FALSE(g.mapped(20.0, 0.0));
+  EXPECT_FALSE(g.mapped(3.0, 0.0));
+  EXPECT_DOUBLE_EQ(g.area(), 0.5);
+  // The same points again add nothing.
+  EXPECT_EQ(g.insert(pts, 5, 1, 0.0, 0.0), 0u);
+}
+
+TEST(CoverageGrid, GapsBetweenAdjacentGroundReturnsOfAColumnAreFilled) {
+  CoverageParams p;
+  p.resolution = 0.5;
+  p.max_gap = 2.0;
+  CoverageGrid g(p);
+  // One column (width 1), three rows: ground at 4 m and 5.5 m (filled between), then an
+  // obstacle return at 9 m, 0.8 m up (not filled: not ground, and too far apart).
+  const std::vector<Point3> column = {{9.2f, 0.1f, 0.8f}, {5.6f, 0.1f, 0.0f}, {4.1f, 0.1f, 0.05f}};
+  g.insert(column, 1, 3, 0.0, 0.0);
+  for (double x = 4.25; x <= 5.75; x += 0.5) EXPECT_TRUE(g.mapped(x, 0.1)) << x;
+  for (double x = 6.25; x <= 8.75; x += 0.5) EXPECT_FALSE(g.mapped(x, 0.1)) << x;
+  EXPECT_TRUE(g.mapped(9.2, 0.1));
+  // Unorganized (height 1): no filling.
+  CoverageGrid u(p);
+  u.insert(column, 3, 1, 0.0, 0.0);
+  EXPECT_FALSE(u.mapped(4.75, 0.1));
+}
+
+TEST(CoverageGrid, AreaAheadCountsOnlyTheRectangleAheadOfThePose) {
+  CoverageParams p;
+  p.resolution = 1.0;
+  CoverageGrid g(p);
+  std::vector<Point3> pts;
+  for (int x = -10; x < 10; ++x)
+    for (int y = -10; y < 10; ++y) pts.push_back({x + 0.5f, y + 0.5f, 0.0f});
+  g.insert(pts, static_cast<unsigned>(pts.size()), 1, 0.0, 0.0);
+  EXPECT_DOUBLE_EQ(g.area(), 400.0);
+  // Ahead of (0, 0) facing +x: x in [0, 5], |y| <= 2: centres 0.5 .. 4.5 by -1.5 .. 1.5.
+  EXPECT_DOUBLE_EQ(g.areaAhead({0, 0, 0}, 5.0, 2.0), 20.0);
+  // Facing -y from (0, 0): the same rectangle turned, still inside the mapped square.
+  EXPECT_DOUBLE_EQ(g.areaAhead({0, 0, -M_PI / 2}, 5.0, 2.0), 20.0);
+  // Ahead of (8, 0) facing +x only 2 columns are mapped.
+  EXPECT_DOUBLE_EQ(g.areaAhead({8, 0, 0}, 5.0, 2.0), 8.0);
+  g.prune(-9.5, -9.5);  // radius 60: nothing forgotten
+  EXPECT_EQ(g.size(), 400u);
+  p.radius = 2.0;
+  CoverageGrid h(p);
+  h.insert(pts, static_cast<unsigned>(pts.size()), 1, 0.0, 0.0);
+  h.prune(0.0, 0.0);
+  EXPECT_LE(h.size(), 40u);  // centres within radius + one cell: about pi 3^2
+  EXPECT_GE(h.size(), 16u);
+  EXPECT_TRUE(h.mapped(0.5, 0.5));
+  EXPECT_FALSE(h.mapped(5.5, 0.5));
+}
+
+TEST(Frontier, UnmappedCellsNextToMappedOnesAheadWithinRange) {
+  CoverageParams p;
+  p.resolution = 1.0;
+  CoverageGrid g(p);
+  // Mapped: the strip x in [0, 6), y in [-1, 1).
+  std::vector<Point3> pts;
+  for (int x = 0; x < 6; ++x)
+    for (int y = -1; y < 1; ++y) pts.push_back({x + 0.5f, y + 0.5f, 0.0f});
+  g.insert(pts, static_cast<unsigned>(pts.size()), 1, 0.0, 0.0);
+  const CoverageView v = g.view(0.0, 0.0, 30.0);
+  ASSERT_EQ(v.width, 30u);
+  EXPECT_TRUE(v.at(long(std::floor((0.5 - v.origin_x) / v.resolution)), long(std::floor((0.5 - v.origin_y) / v.resolution))));
+  FrontierParams f;
+  f.min_distance = 0.0;
+  f.max_distance = 20.0;
+  f.max_bearing = M_PI;
+  std::vector<Point2> cells;
+  frontierCells(f, v, {0, 0, 0}, &cells);
+  // The ring of 4-neighbours around a 6 x 2 block: 2 * 6 + 2 * 2 = 16 cells.
+  EXPECT_EQ(cells.size(), 16u);
+  for (const Point2& c : cells) EXPECT_FALSE(g.mapped(c.x, c.y));
+  // Only ahead (+-0.2 rad) and 3..20 m: the cells at the far end x = 6.5, y = +-0.5 (the
+  // side cells nearest ahead, (5.5, +-1.5), are 0.27 rad off the heading).
+  f.min_distance = 3.0;
+  f.max_bearing = 0.2;
+  frontierCells(f, v, {0, 0, 0}, &cells);
+  ASSERT_EQ(cells.size(), 2u);
+  for (const Point2& c : cells) EXPECT_FLOAT_EQ(c.x, 6.5f);
+  // Turned around: nothing ahead.
+  frontierCells(f, v, {0, 0, M_PI}, &cells);
+  EXPECT_TRUE(cells.empty());
+}
+
+TEST(CoverageParams, BadValuesAreNamed) {
+  CoverageParams p;
+  EXPECT_EQ(p.check(), "");
+  p.resolution = 0;
+  EXPECT_EQ(p.check().rfind("resolution:", 0), 0u);
+  FrontierParams f;
+  EXPECT_EQ(f.check(), "");
+  f.max_distance = f.min_distance;
+  EXPECT_EQ(f.check().rfind("max_distance:", 0), 0u);
+  LookAlongArcParams a;
+  EXPECT_EQ(a.check(), "");
+  a.max_lookahead = a.lookahead - 1;
+  EXPECT_EQ(a.check().rfind("max_lookahead:", 0), 0u);
+}
+
+TEST(LookAlongArc, StraightStripIsTheRectangleAhead) {
+  LookAlongArcParams p;
+  p.min_distance = 2.0;
+  p.lookahead = 10.0;
+  p.lookahead_time = 0.0;
+  p.half_width = 1.5;
+  const auto poly = arcStripPolygon(p, 0.0, 3.0, {0, 0, 0});
+  ASSERT_EQ(poly.size(), std::size_t(2 * (p.segments + 1)));
+  EXPECT_NEAR(polygonArea(poly), 8.0 * 3.0, 1e-4);  // counter-clockwise, 8 m x 3 m
+  for (const Point2& q : poly) {
+    EXPECT_GE(q.x, 2.0 - 1e-5);
+    EXPECT_LE(q.x, 10.0 + 1e-5);
+    EXPECT_NEAR(std::abs(q.y), 1.5, 1e-5);
+  }
+}
+
+TEST(LookAlongArc, LeftArcBendsLeftAndFollowsThePoseAndSpeed) {
+  LookAlongArcParams p;
+  p.min_distance = 0.0;
+  p.lookahead = 10.0;
+  p.lookahead_time = 1.0;
+  p.max_lookahead = 12.0;
+  p.half_width = 1.0;
+  const double k = 0.1;
+  // At 5 m/s the lookahead is min(10 + 5, 12) = 12 m: the far end's centre is arcPose(k, 12).
+  const auto poly = arcStripPolygon(p, k, 5.0, {0, 0, 0});
+  const Pose2D end = arcPose(k, 12.0);
+  const Point2& r_end = poly[std::size_t(p.segments)], l_end = poly[std::size_t(p.segments) + 1];
+  EXPECT_NEAR(0.5 * (r_end.x + l_end.x), end.x, 1e-4);
+  EXPECT_NEAR(0.5 * (r_end.y + l_end.y), end.y, 1e-4);
+  EXPECT_GT(end.y, 5.0);  // it bends left
+  // Area of an annulus sector: arc length 12 x width 2.
+  EXPECT_NEAR(polygonArea(poly), 24.0, 0.3);
+  // The same strip from a vehicle at (10, 5) facing +y: rotated and translated.
+  const auto moved = arcStripPolygon(p, k, 5.0, {10, 5, M_PI / 2});
+  ASSERT_EQ(moved.size(), poly.size());
+  for (std::size_t i = 0; i < poly.size(); ++i) {
+    EXPECT_NEAR(moved[i].x, 10 - poly[i].y, 1e-4);
+    EXPECT_NEAR(moved[i].y, 5 + poly[i].x, 1e-4);
+  }
+  // Tight turn: cut at a half turn (pi / k of arc length).
+  const auto tight = arcStripPolygon(p, 0.5, 0.0, {0, 0, 0});
+  const Point2& tr = tight[std::size_t(p.segments)];
+  const Point2& tl = tight[std::size_t(p.segments) + 1];
+  EXPECT_NEAR(0.5 * (tr.x + tl.x), 0.0, 1e-3);  // the half turn ends at (0, 2 / k)
+  EXPECT_NEAR(0.5 * (tr.y + tl.y), 4.0, 1e-3);
+  EXPECT_TRUE(arcStripPolygon(p, NAN, 0.0, {0, 0, 0}).empty());
+}
