@@ -76,23 +76,14 @@ class DStarLite {
   struct Target {
     int cell, x, y;
   };
-  // [min(g, rhs) + h(start, s) + k_m; tie-break]. The paper's tie-break is min(g, rhs),
-  // smaller first. Here, among equal k1 (exact, see CostGrid): underconsistent vertices
-  // first (g < rhs; smaller g first), then the others by larger min(g, rhs), i.e. deeper
-  // first as A*: in open terrain many cells tie with the start (every cell on some octile-
-  // shortest path) and smaller-first expands them all, larger-first reaches the start along
-  // one path. Correctness needs only the first rule: a vertex whose rhs rests on an
-  // underconsistent vertex's too-low g has a k1 at least that vertex's, so it is popped
-  // after it; an overconsistent vertex whose rhs is too high has a queued vertex with a
-  // strictly smaller k1 on its better path, so the order among overconsistent ties is free.
+  // [min(g, rhs) + h(start, s) + k_m; min(g, rhs)], as in the paper. Exact (see CostGrid):
+  // ties are ties, no rounding tolerance is needed. (Breaking k1 ties deeper first among
+  // overconsistent vertices, as A* does, was tried: the same median expansions here.)
   Key calculateKey(int s, int x, int y) const {
     const Node& n = node_[static_cast<std::size_t>(s)];
-    const bool under = n.g < n.rhs;
-    const double m = under ? n.g : n.rhs;
-    return {m + grid_.heuristic(sx_, sy_, x, y) + km_, under ? m - kUnderconsistentOffset : -m};
+    const double m = n.g < n.rhs ? n.g : n.rhs;
+    return {m + grid_.heuristic(sx_, sy_, x, y) + km_, m};
   }
-  // Larger than any finite cost: underconsistent k2 (g - offset) below every other (-rhs).
-  static constexpr double kUnderconsistentOffset = 1099511627776.0;  // 2^40
   double bestRhs(int s, int x, int y) const;
   __attribute__((always_inline)) inline void updateVertex(int s, int x, int y);
   bool satisfied(int s, int x, int y) const;

@@ -10,8 +10,6 @@
 
 namespace damn_planners {
 
-// D* Lite's key. k2 breaks ties in k1: DStarLite puts underconsistent vertices first (by
-// smaller g) and then overconsistent ones by larger rhs (deeper first, as A*).
 struct Key {
   double k1, k2;
   bool operator<(const Key& o) const { return k1 < o.k1 || (k1 == o.k1 && k2 < o.k2); }
