@@ -100,11 +100,18 @@ TEST(Frontier, UnmappedCellsNextToMappedOnesAheadWithinRange) {
   f.min_distance = 0.0;
   f.max_distance = 20.0;
   f.max_bearing = M_PI;
+  f.band = 1.0;  // one cell: the boundary only
   std::vector<Point2> cells;
   frontierCells(f, v, {0, 0, 0}, &cells);
   // The ring of 4-neighbours around a 6 x 2 block: 2 * 6 + 2 * 2 = 16 cells.
   EXPECT_EQ(cells.size(), 16u);
   for (const Point2& c : cells) EXPECT_FALSE(g.mapped(c.x, c.y));
+  // Two cells deep: the 4-connected distance-2 ring adds 2 * 6 + 2 * 2 + 4 (diagonals) = 20.
+  f.band = 2.0;
+  frontierCells(f, v, {0, 0, 0}, &cells);
+  EXPECT_EQ(cells.size(), 36u);
+  for (const Point2& c : cells) EXPECT_FALSE(g.mapped(c.x, c.y));
+  f.band = 1.0;
   // Only ahead (+-0.2 rad) and 3..20 m: the cells at the far end x = 6.5, y = +-0.5 (the
   // side cells nearest ahead, (5.5, +-1.5), are 0.27 rad off the heading).
   f.min_distance = 3.0;

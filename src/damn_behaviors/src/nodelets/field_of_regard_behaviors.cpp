@@ -386,6 +386,7 @@ class LookAtFrontierNodelet : public TimedGroundVoter {
     readParam(pnh, "min_distance", &p_.min_distance);
     readParam(pnh, "max_distance", &p_.max_distance);
     readParam(pnh, "max_bearing", &p_.max_bearing);
+    readParam(pnh, "band", &p_.band);
     readParam(pnh, "cell", &p_.cell);
     readParam(pnh, "vote", &p_.vote);
     readParam(pnh, "max_cells", &p_.max_cells);

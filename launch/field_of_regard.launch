@@ -1,0 +1,71 @@
+<!-- The field-of-regard experiment (issue 7): one closed-loop scenario (launch/scenario.launch,
+     driver:=damn) in which the only obstacle sensor is damn_sim's depth camera on the pan/tilt
+     unit (lidar off). field_of_regard:=true: the field-of-regard arbiter and its four
+     behaviors point the camera; false: the camera stays fixed at (fixed_pan, fixed_tilt).
+     Both: CameraCoverage maps what the camera saw, coverage_monitor logs the mapped area
+     ahead of the vehicle to coverage_log. Configuration: config/field_of_regard.yaml.
+       roslaunch launch/field_of_regard.launch [field_of_regard:=false]
+     rosrun damn_behaviors field_of_regard_experiment runs both and prints the table. -->
+<launch>
+  <arg name="world" default="$(find damn_sim)/worlds/camera_field.yaml"/>
+  <arg name="field_of_regard" default="true" doc="true: the arbiter points the camera; false: fixed camera"/>
+  <arg name="config" default="$(dirname)/../config/field_of_regard.yaml"/>
+  <arg name="result" default="" doc="scenario result YAML ('' = log only)"/>
+  <arg name="coverage_log" default="" doc="mapped-area time series YAML ('' = log only)"/>
+  <arg name="timeout" default="90"/>
+  <arg name="real_time_factor" default="3.0"/>
+  <arg name="seed" default="-1"/>
+  <arg name="fixed_pan" default="0.0" doc="rad, the fixed camera (field_of_regard:=false)"/>
+  <arg name="fixed_tilt" default="0.5" doc="rad, + down"/>
+  <arg name="mount_x" default="2.0" doc="m, pan/tilt centre in base_link (as field_of_regard/mount_* in the config)"/>
+  <arg name="mount_height" default="2.0"/>
+  <arg name="manager" default="damn_manager"/>
+  <arg name="output" default="log"/>
+
+  <include file="$(dirname)/scenario.launch">
+    <arg name="world" value="$(arg world)"/>
+    <arg name="result" value="$(arg result)"/>
+    <arg name="timeout" value="$(arg timeout)"/>
+    <arg name="real_time_factor" value="$(arg real_time_factor)"/>
+    <arg name="seed" value="$(arg seed)"/>
+    <arg name="lidar" value="false"/>
+    <arg name="driver" value="damn"/>
+    <arg name="behaviors_config" value="$(arg config)"/>
+    <arg name="manager" value="$(arg manager)"/>
+    <arg name="output" value="$(arg output)"/>
+  </include>
+  <!-- The sim's camera at the pan/tilt unit's mount. -->
+  <param name="damn_sim/camera/mount_x" value="$(arg mount_x)"/>
+  <param name="damn_sim/camera/mount_height" value="$(arg mount_height)"/>
+
+  <node pkg="damn_sim" type="pan_tilt_unit" name="pan_tilt_unit" output="$(arg output)" required="true">
+    <param name="mount_x" value="$(arg mount_x)"/>
+    <param name="mount_height" value="$(arg mount_height)"/>
+    <param name="initial_pan" value="$(arg fixed_pan)"/>
+    <param name="initial_tilt" value="$(arg fixed_tilt)"/>
+  </node>
+  <node pkg="nodelet" type="nodelet" name="camera_coverage" args="load damn_behaviors/CameraCoverage $(arg manager)" required="true">
+    <remap from="points" to="camera/points"/>
+  </node>
+  <node pkg="damn_behaviors" type="coverage_monitor" name="coverage_monitor" output="$(arg output)">
+    <param name="output" value="$(arg coverage_log)"/>
+    <param name="label" value="$(eval 'field_of_regard' if field_of_regard else 'fixed camera')"/>
+    <param name="ahead_length" value="20.0"/>
+    <param name="ahead_half_width" value="10.0"/>
+  </node>
+
+  <group if="$(arg field_of_regard)">
+    <include file="$(find damn_arbiter)/launch/field_of_regard.launch">
+      <arg name="config" value="$(arg config)"/>
+      <arg name="manager" value="$(arg manager)"/>
+      <arg name="start_manager" value="false"/>
+    </include>
+    <node pkg="nodelet" type="nodelet" name="look_along_arc" args="load damn_behaviors/LookAlongArc $(arg manager)" required="true"/>
+    <node pkg="nodelet" type="nodelet" name="look_at_frontier" args="load damn_behaviors/LookAtFrontier $(arg manager)" required="true"/>
+    <node pkg="nodelet" type="nodelet" name="avoid_impassable" args="load damn_behaviors/AvoidLookingAtObstacles $(arg manager)" required="true">
+      <remap from="points" to="camera/points"/>
+    </node>
+    <node pkg="nodelet" type="nodelet" name="look_at_goal" args="load damn_behaviors/LookAtGoal $(arg manager)" required="true"/>
+  </group>
+
+</launch>
