@@ -49,8 +49,11 @@ add_dependencies(sim_node ${PROJECT_NAME}_generate_messages_cpp ${catkin_EXPORTE
 # Offline benchmark of the core (physics stepping with and without the lidar).
 add_executable(sim_bench bench/sim_bench.cpp)
 target_link_libraries(sim_bench damn_sim_core)
+# Offline benchmark of the depth camera (ms per frame by resolution).
+add_executable(camera_bench bench/camera_bench.cpp)
+target_link_libraries(camera_bench damn_sim_core)
 
-install(TARGETS damn_sim_core sim_node sim_bench
+install(TARGETS damn_sim_core sim_node sim_bench camera_bench
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

@@ -2,7 +2,8 @@
 # damn_sim benchmark (run by `make bench`): real-time factor of the simulator core in the
 # slalom world as fast as the machine allows (real_time_factor 0), physics only (baseline)
 # and with the default lidar (16 x 900 rays at 10 Hz) on 1 and 2 ray-casting threads, and
-# the time per lidar sweep. Target: >= 20x real time with the default lidar.
+# the time per lidar sweep. Target: >= 20x real time with the default lidar. Then the depth
+# camera's time per frame (camera_bench).
 set -euo pipefail
 export PATH=/usr/bin:/bin:/usr/sbin:/sbin:$PATH
 pkg=$(cd "$(dirname "$0")/.." && pwd)
@@ -18,6 +19,10 @@ fi
 echo "damn_sim: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2- | sed 's/^ //')"
 echo "command: sim_bench worlds/slalom.yaml $seconds   (target: >= 20x real time with the default lidar)"
 "$bin" "$pkg/worlds/slalom.yaml" "$seconds"
+
+# The depth camera (issue 7): ms per frame by resolution, panning across the camera field.
+echo "command: camera_bench worlds/camera_field.yaml 500"
+"$(dirname "$bin")/camera_bench" "$pkg/worlds/camera_field.yaml" 500
 
 # The ROS node itself (serialising clouds, tf, odom): sim_node with real_time_factor 0 in the
 # slalom world, its /clock against the wall clock over 15 s, with and without the lidar
