@@ -29,6 +29,7 @@
   <depend>libpcl-all-dev</depend>
   <exec_depend>rospy</exec_depend>
   <exec_depend>damn_sim</exec_depend>
+  <exec_depend>python3-yaml</exec_depend>
 
   <test_depend>gtest</test_depend>
   <test_depend>rostest</test_depend>
