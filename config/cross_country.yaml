@@ -3,7 +3,9 @@
 # Lite planner behavior `dstar` on the turn arbiter (paper, sec. 2.2 and Figure 6: it votes
 # on each turn by the cost-to-goal a fixed distance ahead along the arc). Goal seeking
 # still sets the speed; dstar's turn votes outweigh its straight-at-the-goal pull, so the
-# vehicle detours around traps such as the cul-de-sac.
+# vehicle detours around traps such as the cul-de-sac. `ompl` (the OMPL planner behavior,
+# cross_country.launch planner:=ompl) takes dstar's place with the same weight; a listed
+# behavior that is not started never votes and does not count.
 # Every parameter is documented in the damn_arbiter, damn_behaviors and damn_planners READMEs.
 turn_arbiter:
   space: turn
@@ -20,6 +22,7 @@ turn_arbiter:
     goal_seeking:       {weight: 0.25}
     teleoperation:      {weight: 0.25}
     dstar:              {weight: 0.6}
+    ompl:               {weight: 0.6}
 speed_arbiter:
   space: speed
   min: 0.0
@@ -63,6 +66,22 @@ dstar:
   min_cost_range: 3.0    # m, cost spread that maps onto the full vote range
   arrival_radius: 3.0    # m, as goal_seeking
   max_range: 40.0        # m of lidar range used
+ompl:
+  rate: 1.0              # Hz
+  resolution: 0.25       # m per cell; the grid as dstar's
+  origin_x: -100.0
+  origin_y: -100.0
+  width: 200.0
+  height: 200.0
+  half_width: 1.0
+  margin: 0.3
+  turning_radius: 5.0    # m (1 / 0.2, the turn space's limit)
+  planner: rrtstar       # within plan_time, plain RRT for fallback_time if it found no path
+  plan_time: 0.5         # s
+  lookahead: 5.0         # m along the path to the pursued point
+  veto_distance: 6.0     # m of each turn arc checked for lethal cells
+  arrival_radius: 3.0    # m
+  max_range: 40.0        # m
 mode_manager:
   modes:
     oa75: {turn: {obstacle_avoidance: 0.75, goal_seeking: 0.25}, speed: {obstacle_avoidance: 0.75, goal_seeking: 0.25}}

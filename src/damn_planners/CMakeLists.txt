@@ -37,7 +37,8 @@ target_link_libraries(damn_planners_ompl damn_planners_core ${OMPL_LIBRARIES})
 set_target_properties(damn_planners_ompl PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # Thin ROS wrappers.
-add_library(damn_planners_nodelets src/nodelets/dstar_behavior_nodelet.cpp src/nodelets/ompl_behavior_nodelet.cpp)
+add_library(damn_planners_nodelets src/nodelets/planner_input.cpp src/nodelets/dstar_behavior_nodelet.cpp
+  src/nodelets/ompl_behavior_nodelet.cpp)
 target_include_directories(damn_planners_nodelets PUBLIC include ${catkin_INCLUDE_DIRS})
 target_link_libraries(damn_planners_nodelets damn_planners_core damn_planners_ompl ${catkin_LIBRARIES})
 add_dependencies(damn_planners_nodelets ${catkin_EXPORTED_TARGETS})
@@ -60,6 +61,10 @@ if(CATKIN_ENABLE_TESTING)
 
   catkin_add_gtest(test_ompl_planner test/test_ompl_planner.cpp)
   target_link_libraries(test_ompl_planner damn_planners_ompl gtest_main)
+
+  # Both planner nodelets with a prior map (no simulator).
+  find_package(rostest REQUIRED)
+  add_rostest(test/planner_map.test DEPENDENCIES damn_planners_nodelets)
 
   # Closed loop in the simulator (roslaunch on its own master, about a minute).
   catkin_add_nosetests(test/test_cul_de_sac.py DEPENDENCIES damn_planners_nodelets)

@@ -31,6 +31,8 @@
 
   <test_depend>gtest</test_depend>
   <test_depend>rostest</test_depend>
+  <test_depend>rospy</test_depend>
+  <test_depend>diagnostic_msgs</test_depend>
   <test_depend>libpng-dev</test_depend>
   <test_depend>python3-yaml</test_depend>
 

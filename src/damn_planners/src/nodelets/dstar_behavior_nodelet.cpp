@@ -1,26 +1,23 @@
 // damn_planners/DStarBehavior (paper, sec. 2.2, Figure 6): a deliberative, goal-directed
 // behavior. Obstacle points from a PointCloud2 (damn_behaviors::CloudObstacles: tf2, voxel,
-// ground removal) or a nav_msgs/OccupancyGrid build an inflated cost grid in the map frame
-// (obstacle_grid.h); D* Lite keeps the cost-to-goal of the current goal up to date
+// ground removal) and a prior nav_msgs/OccupancyGrid (planner_input.h) build an inflated cost
+// grid in the map frame (obstacle_grid.h); D* Lite keeps the cost-to-goal of the current goal up to date
 // incrementally (dstar_lite.h); every cycle each turn option is voted on by the
 // cost-to-goal `lookahead` m along its arc (arc_votes.h). Goals as GoalSeeking's.
 #include <nav_msgs/OccupancyGrid.h>
 #include <nav_msgs/Path.h>
 #include <pluginlib/class_list_macros.hpp>
-#include <sensor_msgs/PointCloud2.h>
-#include <tf2/utils.h>
-#include <tf2_geometry_msgs/tf2_geometry_msgs.h>
 
 #include <chrono>
 #include <cmath>
 
 #include "damn_arbiter/ros_params.h"
 #include "damn_behaviors/behavior.h"
-#include "damn_behaviors/cloud_obstacles.h"
 #include "damn_behaviors/goal_input.h"
 #include "damn_planners/arc_votes.h"
 #include "damn_planners/dstar_lite.h"
 #include "damn_planners/obstacle_grid.h"
+#include "planner_input.h"
 
 namespace damn_planners {
 
@@ -33,17 +30,7 @@ class DStarBehaviorNodelet : public damn_behaviors::Behavior {
     using damn_arbiter::failParam;
     using damn_arbiter::readParam;
     double half_width = 1.0, margin = 0.3;
-    readParam(pnh, "resolution", &grid_params_.resolution);
-    readParam(pnh, "origin_x", &grid_params_.origin_x);
-    readParam(pnh, "origin_y", &grid_params_.origin_y);
-    readParam(pnh, "width", &grid_params_.width);
-    readParam(pnh, "height", &grid_params_.height);
-    readParam(pnh, "half_width", &half_width);
-    readParam(pnh, "margin", &margin);
-    readParam(pnh, "cost_radius", &grid_params_.cost_radius);
-    readParam(pnh, "min_hits", &grid_params_.min_hits);
-    readParam(pnh, "cost_weight", &grid_params_.costs.cost_weight);
-    readParam(pnh, "unknown_cost", &grid_params_.costs.unknown_cost);
+    input_.configure(pnh, "dstar", &grid_params_, &half_width, &margin);  // the grid, ~map_frame, the cloud front end
     readParam(pnh, "lookahead", &vote_params_.lookahead);
     vote_params_.step = 0.5 * grid_params_.resolution;
     readParam(pnh, "arc_step", &vote_params_.step);
@@ -57,69 +44,22 @@ class DStarBehaviorNodelet : public damn_behaviors::Behavior {
     grid_params_.inflation = half_width + margin;
     for (const std::string& err : {grid_params_.check(), vote_params_.check()})
       if (!err.empty()) throw std::runtime_error("~" + err);
-    cloud_.configure(pnh, "map_frame", "map");  // ~ground, ~voxel, ~max_range, ... (damn_behaviors/cloud_obstacles.h)
 
     turn_ = &addSpace("turn", -0.2, 0.2, 81);
     grid_ = std::make_unique<ObstacleGrid>(grid_params_);
     planner_ = std::make_unique<DStarLite>(grid_->grid());
     NODELET_INFO("dstar: %d x %d cells of %.2f m in %s, lookahead %.1f m", grid_->grid().width(), grid_->grid().height(),
-                 grid_params_.resolution, cloud_.frame().c_str(), vote_params_.lookahead);
-    cloud_.start(nh, [this](const std::string& s, const std::string& r) {
-      std::lock_guard<std::mutex> lock(mutex());
-      reportBadInput(s, r);
-    });
-    cloud_sub_ = nh.subscribe("points", 2, &DStarBehaviorNodelet::onCloud, this);
-    goals_.setup(nh, pnh, cloud_.frame(), &mutex(), [this](const std::string& s, const std::string& r) { reportBadInput(s, r); });
-    map_sub_ = nh.subscribe("map", 1, &DStarBehaviorNodelet::onMap, this);
+                 grid_params_.resolution, input_.frame().c_str(), vote_params_.lookahead);
+    // Changed cells accumulate for D* Lite's cellsChanged.
+    input_.start(nh, grid_.get(), &mutex(), [this](const std::string& s, const std::string& r) { reportBadInput(s, r); }, false);
+    goals_.setup(nh, pnh, input_.frame(), &mutex(), [this](const std::string& s, const std::string& r) { reportBadInput(s, r); });
     costmap_pub_ = pnh.advertise<nav_msgs::OccupancyGrid>("costmap", 1, true);
     path_pub_ = pnh.advertise<nav_msgs::Path>("path", 1, true);
   }
 
-  void onCloud(const sensor_msgs::PointCloud2::ConstPtr& msg) {
-    std::vector<damn_behaviors::Point2> points;  // map frame
-    if (!cloud_.process(*msg, &points)) return;
-    std::vector<WorldPoint> world(points.size());
-    for (std::size_t i = 0; i < points.size(); ++i) world[i] = {points[i].x, points[i].y};
-    std::lock_guard<std::mutex> lock(mutex());
-    grid_->addScan(world);
-    ++clouds_;
-  }
-
-  void onMap(const nav_msgs::OccupancyGrid::ConstPtr& msg) {
-    std::lock_guard<std::mutex> lock(mutex());
-    const auto& info = msg->info;
-    if (!msg->header.frame_id.empty() && msg->header.frame_id != cloud_.frame())
-      return reportBadInput("map", "frame '" + msg->header.frame_id + "' is not " + cloud_.frame());
-    if (!(info.resolution > 0) || msg->data.size() != static_cast<std::size_t>(info.width) * info.height)
-      return reportBadInput("map", "resolution <= 0 or data size != width * height");
-    const double yaw = tf2::getYaw(info.origin.orientation);
-    const double c = std::cos(yaw), s = std::sin(yaw);
-    std::vector<WorldPoint> obstacles;
-    for (std::uint32_t y = 0; y < info.height; ++y)
-      for (std::uint32_t x = 0; x < info.width; ++x) {
-        if (msg->data[y * info.width + x] < 65) continue;  // occupied: >= 65 (map_server's default threshold)
-        const double lx = (x + 0.5) * info.resolution, ly = (y + 0.5) * info.resolution;
-        obstacles.push_back({info.origin.position.x + c * lx - s * ly, info.origin.position.y + s * lx + c * ly});
-      }
-    grid_->addObstacles(obstacles);
-  }
-
-  bool pose(Pose2D* out) {
-    try {
-      const auto t = cloud_.tf().lookupTransform(cloud_.frame(), cloud_.baseFrame(), ros::Time(0));
-      tf2::Quaternion q;
-      tf2::fromMsg(t.transform.rotation, q);
-      *out = {t.transform.translation.x, t.transform.translation.y, tf2::getYaw(q)};
-      return true;
-    } catch (const tf2::TransformException& e) {
-      NODELET_WARN_THROTTLE(5.0, "dstar: no %s -> %s transform yet: %s", cloud_.frame().c_str(), cloud_.baseFrame().c_str(), e.what());
-      return false;
-    }
-  }
-
   bool vote(const ros::Time& now) override {
     Pose2D p;
-    if (!pose(&p)) return false;
+    if (!input_.pose(&p)) return false;
     goals_.tracker().update(p, arrival_radius_);
     if (!goals_.tracker().hasGoal()) {
       turn_->enabled = false;  // arrived or no goal: no opinion
@@ -170,7 +110,7 @@ class DStarBehaviorNodelet : public damn_behaviors::Behavior {
     if (path_pub_.getNumSubscribers() > 0) {
       nav_msgs::Path path;
       path.header.stamp = now;
-      path.header.frame_id = cloud_.frame();
+      path.header.frame_id = input_.frame();
       std::vector<int> cells;
       planner_->path(&cells);
       for (std::size_t i = 0; i < cells.size(); i += 2) {
@@ -188,7 +128,7 @@ class DStarBehaviorNodelet : public damn_behaviors::Behavior {
       last_costmap_ = now;
       nav_msgs::OccupancyGrid m;
       m.header.stamp = now;
-      m.header.frame_id = cloud_.frame();
+      m.header.frame_id = input_.frame();
       const CostGrid& g = grid_->grid();
       m.info.resolution = static_cast<float>(grid_->resolution());
       m.info.width = static_cast<std::uint32_t>(g.width());
@@ -215,25 +155,25 @@ class DStarBehaviorNodelet : public damn_behaviors::Behavior {
     stat.addf("cost to goal (m)", "%.1f", cost_to_goal_);
     stat.add("obstacle cells", grid_->obstacleCells());
     stat.add("changed cells (total)", changed_total_);
-    stat.add("clouds", clouds_);
+    stat.add("clouds", input_.clouds());
+    stat.add("prior maps", input_.maps());
   }
 
   ObstacleGridParams grid_params_;
   ArcVoteParams vote_params_;
   double arrival_radius_ = 3.0, publish_period_ = 1.0;
-  damn_behaviors::CloudObstacles cloud_;
+  PlannerInput input_;  // ~grid parameters, points, map, pose
   std::unique_ptr<ObstacleGrid> grid_;
   std::unique_ptr<DStarLite> planner_;
   damn_behaviors::GoalInput goals_;  // goal, goals, move_base_simple/goal, goal/append, ~goals
   int active_goal_ = -1;                 // goal index and list generation being planned to
   std::uint64_t active_generation_ = 0;
   Space* turn_ = nullptr;
-  ros::Subscriber cloud_sub_, map_sub_;
   ros::Publisher costmap_pub_, path_pub_;
   ros::Time last_costmap_;
   bool reachable_ = false;
   double replan_ms_ = 0.0, replan_ms_max_ = 0.0, cost_to_goal_ = 0.0;
-  std::uint64_t expansions_ = 0, changed_total_ = 0, clouds_ = 0;
+  std::uint64_t expansions_ = 0, changed_total_ = 0;
 };
 
 }  // namespace damn_planners

@@ -1,25 +1,23 @@
 // damn_planners/OmplBehavior: a second, independent goal-directed behavior (paper, sec. 2.2).
-// The same obstacle grid as DStarBehavior (damn_behaviors::CloudObstacles -> ObstacleGrid
-// in the map frame); OMPL plans a Dubins (or Reeds-Shepp) path with the vehicle's minimum
-// turning radius over it (ompl_planner.h), again when the goal changes, a path cell becomes
-// lethal or the vehicle strays more than ~max_deviation from the path; every cycle the turn
-// votes are a Gaussian around the pure-pursuit curvature to a lookahead point on the path.
+// The same obstacle grid and inputs as DStarBehavior (planner_input.h: obstacle points from a
+// PointCloud2 and a prior nav_msgs/OccupancyGrid -> ObstacleGrid in the map frame); OMPL
+// plans a Dubins (or Reeds-Shepp) path with the vehicle's minimum turning radius over it
+// (ompl_planner.h), again when the goal changes, a path cell becomes lethal or the vehicle
+// strays more than ~max_deviation from the path; every cycle the turn votes are a Gaussian
+// around the pure-pursuit curvature to a lookahead point on the path.
 #include <nav_msgs/Path.h>
 #include <ompl/util/Console.h>
 #include <pluginlib/class_list_macros.hpp>
-#include <sensor_msgs/PointCloud2.h>
-#include <tf2/utils.h>
-#include <tf2_geometry_msgs/tf2_geometry_msgs.h>
 
 #include <algorithm>
 #include <cmath>
 
 #include "damn_arbiter/ros_params.h"
 #include "damn_behaviors/behavior.h"
-#include "damn_behaviors/cloud_obstacles.h"
 #include "damn_behaviors/goal_input.h"
 #include "damn_planners/obstacle_grid.h"
 #include "damn_planners/ompl_planner.h"
+#include "planner_input.h"
 
 namespace damn_planners {
 
@@ -31,15 +29,7 @@ class OmplBehaviorNodelet : public damn_behaviors::Behavior {
   void setup(ros::NodeHandle& nh, ros::NodeHandle& pnh) override {
     using damn_arbiter::readParam;
     OmplBehaviorParams& p = p_;
-    readParam(pnh, "resolution", &p.grid.resolution);
-    readParam(pnh, "origin_x", &p.grid.origin_x);
-    readParam(pnh, "origin_y", &p.grid.origin_y);
-    readParam(pnh, "width", &p.grid.width);
-    readParam(pnh, "height", &p.grid.height);
-    readParam(pnh, "half_width", &p.half_width);
-    readParam(pnh, "margin", &p.margin);
-    readParam(pnh, "cost_radius", &p.grid.cost_radius);
-    readParam(pnh, "min_hits", &p.grid.min_hits);
+    input_.configure(pnh, "ompl", &p.grid, &p.half_width, &p.margin);  // the grid, ~map_frame, the cloud front end
     readParam(pnh, "turning_radius", &p.planner.turning_radius);
     readParam(pnh, "reeds_shepp", &p.planner.reeds_shepp);
     readParam(pnh, "planner", &p.planner.planner);
@@ -62,7 +52,6 @@ class OmplBehaviorNodelet : public damn_behaviors::Behavior {
     p.grid.inflation = p.half_width + p.margin;
     const std::string err = p.check();  // the one place every parameter is validated
     if (!err.empty()) throw std::runtime_error("~" + err);
-    cloud_.configure(pnh, "map_frame", "map");  // ~ground, ~voxel, ~max_range, ... (damn_behaviors/cloud_obstacles.h)
 
     turn_ = &addSpace("turn", -0.2, 0.2, 81);
     const double k_max = 1.0 / p.planner.turning_radius;
@@ -78,38 +67,11 @@ class OmplBehaviorNodelet : public damn_behaviors::Behavior {
     NODELET_INFO("ompl: %s %s, turning radius %.1f m, %.2f s per plan, grid %d x %d cells of %.2f m in %s",
                  p.planner.planner.c_str(), p.planner.reeds_shepp ? "Reeds-Shepp" : "Dubins", p.planner.turning_radius,
                  p.planner.plan_time, grid_->grid().width(), grid_->grid().height(), p.grid.resolution,
-                 cloud_.frame().c_str());
-    cloud_.start(nh, [this](const std::string& s, const std::string& r) {
-      std::lock_guard<std::mutex> lock(mutex());
-      reportBadInput(s, r);
-    });
-    cloud_sub_ = nh.subscribe("points", 2, &OmplBehaviorNodelet::onCloud, this);
-    goals_.setup(nh, pnh, cloud_.frame(), &mutex(), [this](const std::string& s, const std::string& r) { reportBadInput(s, r); });
+                 input_.frame().c_str());
+    // The planner reads the grid itself: no changed-cell list accumulates.
+    input_.start(nh, grid_.get(), &mutex(), [this](const std::string& s, const std::string& r) { reportBadInput(s, r); }, true);
+    goals_.setup(nh, pnh, input_.frame(), &mutex(), [this](const std::string& s, const std::string& r) { reportBadInput(s, r); });
     path_pub_ = pnh.advertise<nav_msgs::Path>("path", 1, true);
-  }
-
-  void onCloud(const sensor_msgs::PointCloud2::ConstPtr& msg) {
-    std::vector<damn_behaviors::Point2> points;  // map frame
-    if (!cloud_.process(*msg, &points)) return;
-    std::vector<WorldPoint> world(points.size());
-    for (std::size_t i = 0; i < points.size(); ++i) world[i] = {points[i].x, points[i].y};
-    std::lock_guard<std::mutex> lock(mutex());
-    grid_->addScan(world);
-    grid_->takeChanged();  // the planner reads the grid itself; nothing accumulates
-    ++clouds_;
-  }
-
-  bool pose(Pose2D* out) {
-    try {
-      const auto t = cloud_.tf().lookupTransform(cloud_.frame(), cloud_.baseFrame(), ros::Time(0));
-      tf2::Quaternion q;
-      tf2::fromMsg(t.transform.rotation, q);
-      *out = {t.transform.translation.x, t.transform.translation.y, tf2::getYaw(q)};
-      return true;
-    } catch (const tf2::TransformException& e) {
-      NODELET_WARN_THROTTLE(5.0, "ompl: no %s -> %s transform yet: %s", cloud_.frame().c_str(), cloud_.baseFrame().c_str(), e.what());
-      return false;
-    }
   }
 
   // Why the path must be replanned, or nullptr.
@@ -126,7 +88,7 @@ class OmplBehaviorNodelet : public damn_behaviors::Behavior {
 
   bool vote(const ros::Time& now) override {
     Pose2D p;
-    if (!pose(&p)) return false;
+    if (!input_.pose(&p)) return false;
     goals_.tracker().update(p, p_.arrival_radius);
     if (!goals_.tracker().hasGoal()) {
       turn_->enabled = false;  // arrived or no goal: no opinion
@@ -170,7 +132,7 @@ class OmplBehaviorNodelet : public damn_behaviors::Behavior {
   void publishPath(const ros::Time& now) {
     nav_msgs::Path path;
     path.header.stamp = now;
-    path.header.frame_id = cloud_.frame();
+    path.header.frame_id = input_.frame();
     for (const PathPose& q : path_) {
       geometry_msgs::PoseStamped ps;
       ps.header = path.header;
@@ -196,25 +158,25 @@ class OmplBehaviorNodelet : public damn_behaviors::Behavior {
     stat.addf("deviation (m)", "%.2f", deviation_);
     stat.addf("pursuit curvature (1/m)", "%.3f", curvature_);
     stat.add("obstacle cells", grid_->obstacleCells());
-    stat.add("clouds", clouds_);
+    stat.add("clouds", input_.clouds());
+    stat.add("prior maps", input_.maps());
   }
 
   OmplBehaviorParams p_;
-  damn_behaviors::CloudObstacles cloud_;
+  PlannerInput input_;  // ~grid parameters, points, map, pose
   std::unique_ptr<ObstacleGrid> grid_;
   std::unique_ptr<OmplPlanner> planner_;
   damn_behaviors::GoalInput goals_;  // goal, goals, move_base_simple/goal, goal/append, ~goals
   int active_goal_ = -1;
   std::uint64_t active_generation_ = 0;
   Space* turn_ = nullptr;
-  ros::Subscriber cloud_sub_;
   ros::Publisher path_pub_;
   std::vector<PathPose> path_;
   std::size_t nearest_ = 0;
   ros::Time planned_at_;
   std::string status_ = "not planned", reason_;
   double plan_ms_ = 0.0, plan_ms_max_ = 0.0, path_length_ = 0.0, deviation_ = 0.0, curvature_ = 0.0;
-  std::uint64_t plans_ = 0, failures_ = 0, fallbacks_ = 0, clouds_ = 0;
+  std::uint64_t plans_ = 0, failures_ = 0, fallbacks_ = 0;
 };
 
 }  // namespace damn_planners

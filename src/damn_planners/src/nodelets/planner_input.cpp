@@ -1,0 +1,93 @@
+#include "planner_input.h"
+
+#include <tf2/utils.h>
+#include <tf2_geometry_msgs/tf2_geometry_msgs.h>
+
+#include <cmath>
+#include <vector>
+
+#include "damn_arbiter/ros_params.h"
+
+namespace damn_planners {
+
+void PlannerInput::configure(ros::NodeHandle& pnh, const std::string& name, ObstacleGridParams* grid, double* half_width,
+                             double* margin) {
+  using damn_arbiter::readParam;
+  name_ = name;
+  readParam(pnh, "resolution", &grid->resolution);
+  readParam(pnh, "origin_x", &grid->origin_x);
+  readParam(pnh, "origin_y", &grid->origin_y);
+  readParam(pnh, "width", &grid->width);
+  readParam(pnh, "height", &grid->height);
+  readParam(pnh, "half_width", half_width);
+  readParam(pnh, "margin", margin);
+  readParam(pnh, "cost_radius", &grid->cost_radius);
+  readParam(pnh, "min_hits", &grid->min_hits);
+  readParam(pnh, "cost_weight", &grid->costs.cost_weight);
+  readParam(pnh, "unknown_cost", &grid->costs.unknown_cost);
+  cloud_.configure(pnh, "map_frame", "map");  // ~ground, ~voxel, ~max_range, ... (damn_behaviors/cloud_obstacles.h)
+}
+
+void PlannerInput::start(ros::NodeHandle& nh, ObstacleGrid* grid, std::mutex* mutex, Reporter report, bool discard_changes) {
+  grid_ = grid;
+  mutex_ = mutex;
+  report_ = std::move(report);
+  discard_changes_ = discard_changes;
+  cloud_.start(nh, [this](const std::string& s, const std::string& r) {
+    std::lock_guard<std::mutex> lock(*mutex_);
+    report_(s, r);
+  });
+  cloud_sub_ = nh.subscribe("points", 2, &PlannerInput::onCloud, this);
+  map_sub_ = nh.subscribe("map", 1, &PlannerInput::onMap, this);
+}
+
+void PlannerInput::onCloud(const sensor_msgs::PointCloud2::ConstPtr& msg) {
+  std::vector<damn_behaviors::Point2> points;  // map frame
+  if (!cloud_.process(*msg, &points)) return;
+  std::vector<WorldPoint> world(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) world[i] = {points[i].x, points[i].y};
+  std::lock_guard<std::mutex> lock(*mutex_);
+  grid_->addScan(world);
+  if (discard_changes_) grid_->takeChanged();
+  ++clouds_;
+}
+
+void PlannerInput::onMap(const nav_msgs::OccupancyGrid::ConstPtr& msg) {
+  std::lock_guard<std::mutex> lock(*mutex_);
+  const auto& info = msg->info;
+  if (!msg->header.frame_id.empty() && msg->header.frame_id != cloud_.frame())
+    return report_("map", "frame '" + msg->header.frame_id + "' is not " + cloud_.frame());
+  if (!(info.resolution > 0) || msg->data.size() != static_cast<std::size_t>(info.width) * info.height)
+    return report_("map", "resolution <= 0 or data size != width * height");
+  const double yaw = tf2::getYaw(info.origin.orientation);
+  if (!std::isfinite(yaw) || !std::isfinite(info.origin.position.x) || !std::isfinite(info.origin.position.y))
+    return report_("map", "non-finite origin");
+  const double c = std::cos(yaw), s = std::sin(yaw);
+  std::vector<WorldPoint> obstacles;
+  for (std::uint32_t y = 0; y < info.height; ++y)
+    for (std::uint32_t x = 0; x < info.width; ++x) {
+      if (msg->data[y * info.width + x] < 65) continue;  // occupied: >= 65 (map_server's default threshold)
+      const double lx = (x + 0.5) * info.resolution, ly = (y + 0.5) * info.resolution;
+      obstacles.push_back({info.origin.position.x + c * lx - s * ly, info.origin.position.y + s * lx + c * ly});
+    }
+  grid_->addObstacles(obstacles);
+  if (discard_changes_) grid_->takeChanged();
+  ++maps_;
+  map_obstacles_ += obstacles.size();
+}
+
+bool PlannerInput::pose(damn_behaviors::Pose2D* out) {
+  try {
+    const auto t = cloud_.tf().lookupTransform(cloud_.frame(), cloud_.baseFrame(), ros::Time(0));
+    tf2::Quaternion q;
+    tf2::fromMsg(t.transform.rotation, q);
+    *out = {t.transform.translation.x, t.transform.translation.y, tf2::getYaw(q)};
+    return true;
+  } catch (const tf2::TransformException& e) {
+    ROS_WARN_THROTTLE(5.0, "%s: no %s -> %s transform yet: %s", name_.c_str(), cloud_.frame().c_str(),
+                      cloud_.baseFrame().c_str(), e.what());
+    return false;
+  }
+}
+
+}  // namespace damn_planners
