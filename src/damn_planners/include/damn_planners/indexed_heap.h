@@ -2,11 +2,12 @@
 // A 4-ary min-heap of grid cells with decrease/increase-key and removal, indexed by a
 // flat per-cell position array (no hash maps): push, update, remove and pop are O(log n),
 // contains and top O(1). Keys are (k1, k2) pairs compared lexicographically (D* Lite).
-// Four children per node: half the depth of a binary heap, and the four children of a node
-// are adjacent in memory (sift-down compares them in one or two cache lines).
+// Four children per node (heap4.h).
 #include <cstdint>
 #include <utility>
 #include <vector>
+
+#include "damn_planners/heap4.h"
 
 namespace damn_planners {
 
@@ -72,30 +73,13 @@ class IndexedHeap {
   }
   void up(std::size_t i) {
     const Entry e = heap_[i];
-    while (i > 0) {
-      const std::size_t parent = (i - 1) / 4;
-      if (!(e.key < heap_[parent].key)) break;
-      place(i, heap_[parent]);
-      i = parent;
-    }
-    place(i, e);
+    heap4::siftUp(heap_, i, e, keyLess, [this](std::size_t j, const Entry& x) { place(j, x); });
   }
   void down(std::size_t i) {
     const Entry e = heap_[i];
-    const std::size_t n = heap_.size();
-    for (;;) {
-      const std::size_t first = 4 * i + 1;
-      if (first >= n) break;
-      std::size_t c = first;
-      const std::size_t last = first + 4 < n ? first + 4 : n;
-      for (std::size_t k = first + 1; k < last; ++k)
-        if (heap_[k].key < heap_[c].key) c = k;
-      if (!(heap_[c].key < e.key)) break;
-      place(i, heap_[c]);
-      i = c;
-    }
-    place(i, e);
+    heap4::siftDown(heap_, i, e, keyLess, [this](std::size_t j, const Entry& x) { place(j, x); });
   }
+  static bool keyLess(const Entry& a, const Entry& b) { return a.key < b.key; }
   std::vector<Entry> heap_;
   std::vector<std::int32_t> pos_;
 };

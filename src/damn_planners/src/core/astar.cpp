@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "damn_planners/heap4.h"
+
 namespace damn_planners {
 
 AStar::AStar(const CostGrid& grid) : grid_(grid) {
@@ -68,36 +70,18 @@ bool before(const E& a, const E& b) {
 }  // namespace
 
 void AStar::pushEntry(const Entry& e) {
-  std::size_t i = heap_.size();
   heap_.push_back(e);
-  while (i > 0) {
-    const std::size_t parent = (i - 1) / 4;
-    if (!before(e, heap_[parent])) break;
-    heap_[i] = heap_[parent];
-    i = parent;
-  }
-  heap_[i] = e;
+  heap4::siftUp(heap_, heap_.size() - 1, e, [](const Entry& a, const Entry& b) { return before(a, b); },
+                [this](std::size_t i, const Entry& x) { heap_[i] = x; });
 }
 
 AStar::Entry AStar::popMin() {
   const Entry top = heap_.front();
   const Entry e = heap_.back();
   heap_.pop_back();
-  const std::size_t n = heap_.size();
-  if (n == 0) return top;
-  std::size_t i = 0;
-  for (;;) {
-    const std::size_t first = 4 * i + 1;
-    if (first >= n) break;
-    std::size_t c = first;
-    const std::size_t last = first + 4 < n ? first + 4 : n;
-    for (std::size_t k = first + 1; k < last; ++k)
-      if (before(heap_[k], heap_[c])) c = k;
-    if (!before(heap_[c], e)) break;
-    heap_[i] = heap_[c];
-    i = c;
-  }
-  heap_[i] = e;
+  if (!heap_.empty())
+    heap4::siftDown(heap_, 0, e, [](const Entry& a, const Entry& b) { return before(a, b); },
+                    [this](std::size_t i, const Entry& x) { heap_[i] = x; });
   return top;
 }
 
