@@ -1,7 +1,8 @@
 """Closed loop in the cul-de-sac (goal behind a U-shaped trap, damn_sim/worlds/cul_de_sac.yaml):
 launch/cross_country.launch (goal seeking + obstacle avoidance + limit turn + the D* Lite
-behavior) reaches the goal with no collision; the same behaviors without D* Lite
-(launch/scenario.launch, config/demo.yaml) do not within 60 s. Each run is a real roslaunch
+behavior) reaches the goal with no collision, and so does it with the OMPL behavior in D*
+Lite's place (planner:=ompl); the same behaviors without a planner (launch/scenario.launch,
+config/demo.yaml) do not within 60 s. Each run is a real roslaunch
 on its own master, at real_time_factor 4, ended by the scenario runner's result."""
 import os
 import shutil
@@ -51,6 +52,17 @@ class CulDeSacTest(unittest.TestCase):
         self.assertEqual(r['outcome'], 'goal')
         self.assertEqual(r['collisions'], 0, r)
         # The detour round the U: longer than the 70 m straight line, far shorter than wandering.
+        self.assertGreater(r['path_length'], 70.0)
+        self.assertLess(r['path_length'], 120.0)
+
+    def test_ompl_escapes_the_trap(self):
+        r, log = run(self.tmp, 'cross_country.launch', 'planner:=ompl', 'timeout:=90')
+        # The OMPL nodelet planned (its load message), and D* Lite did not run.
+        self.assertIn('ompl: rrtstar Dubins', log)
+        self.assertNotIn('dstar: planning to goal', log)
+        self.assertTrue(r['reached_goal'], '%s\n%s' % (r, log[-2000:]))
+        self.assertEqual(r['outcome'], 'goal')
+        self.assertEqual(r['collisions'], 0, r)
         self.assertGreater(r['path_length'], 70.0)
         self.assertLess(r['path_length'], 120.0)
 
