@@ -5,7 +5,8 @@
 // from any location" that the paper's D* behavior votes from (sec. 2.2, Figure 6).
 //   - moveStart(): the robot moved; keys are shifted by k_m += h(s_last, s_start) instead
 //     of re-keying the queue.
-//   - cellsChanged(): only the changed cells and their 8 neighbours are re-evaluated.
+//   - cellsChanged(): only the edges a changed cell touches are re-evaluated, and a vertex's
+//     rhs only where such an edge can change it (Fig. 4).
 //   - plan(): ComputeShortestPath until the start and every target cell (setTargets: e.g.
 //     the cells the behavior will query) have exact costs; only as much of the grid as
 //     that needs is expanded.
@@ -85,7 +86,7 @@ class DStarLite {
     return {m + grid_.heuristic(sx_, sy_, x, y) + km_, m};
   }
   double bestRhs(int s, int x, int y) const;
-  __attribute__((always_inline)) inline void updateVertex(int s, int x, int y);
+  void updateVertex(int s, int x, int y);
   bool satisfied(int s, int x, int y) const;
   bool needsWork();
   void shiftKeys();
