@@ -67,8 +67,7 @@ dstar:
   arrival_radius: 3.0    # m, as goal_seeking
   max_range: 40.0        # m of lidar range used
 ompl:
-  rate: 4.0              # Hz: pure pursuit on the current path; a plan only when needed
-  lifetime: 2.0          # s: votes outlive a plan (plan_time + fallback_time of wall time is 4x that at real_time_factor 4)
+  rate: 4.0              # Hz: pure pursuit on the current path; OMPL plans on its own thread when needed
   resolution: 0.25       # m per cell; the grid as dstar's
   origin_x: -100.0
   origin_y: -100.0
@@ -78,7 +77,7 @@ ompl:
   margin: 0.3
   turning_radius: 5.0    # m (1 / 0.2, the turn space's limit)
   planner: rrtstar       # within plan_time, plain RRT for fallback_time if it found no path
-  plan_time: 0.2         # s (wall), RRT* improving the first solution
+  plan_time: 0.2         # s (wall; 4x that in sim time at real_time_factor 4), RRT* improving the first solution
   fallback_time: 0.1     # s (wall) of plain RRT when RRT* found no exact solution
   lookahead: 5.0         # m along the path to the pursued point
   veto_distance: 6.0     # m of each turn arc checked for lethal cells

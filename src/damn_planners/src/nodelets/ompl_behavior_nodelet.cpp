@@ -2,15 +2,18 @@
 // The same obstacle grid and inputs as DStarBehavior (planner_input.h: obstacle points from a
 // PointCloud2 and a prior nav_msgs/OccupancyGrid -> ObstacleGrid in the map frame); OMPL
 // plans a Dubins (or Reeds-Shepp) path with the vehicle's minimum turning radius over it
-// (ompl_planner.h), again when the goal changes, a path cell becomes lethal or the vehicle
-// strays more than ~max_deviation from the path; every cycle the turn votes are a Gaussian
-// around the pure-pursuit curvature to a lookahead point on the path.
+// (ompl_planner.h; on its own thread, over a copy of the grid), again when the goal
+// changes, a path cell becomes lethal or the vehicle strays more than ~max_deviation from
+// the path; every cycle the turn votes are a Gaussian around the pure-pursuit curvature to a
+// lookahead point on the path.
 #include <nav_msgs/Path.h>
 #include <ompl/util/Console.h>
 #include <pluginlib/class_list_macros.hpp>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <future>
 
 #include "damn_arbiter/ros_params.h"
 #include "damn_behaviors/behavior.h"
@@ -63,7 +66,9 @@ class OmplBehaviorNodelet : public damn_behaviors::Behavior {
     if (p.planner.planner == "rrtstar" && !p.planner.reeds_shepp)
       NODELET_INFO("ompl: RRT* on the asymmetric Dubins space: valid, feasible paths, approximate rewiring (not asymptotically optimal)");
     grid_ = std::make_unique<ObstacleGrid>(p.grid);
-    planner_ = std::make_unique<OmplPlanner>(*grid_, p.planner);
+    planner_ = std::make_unique<OmplPlanner>(*grid_, p.planner);  // blocked(): on the live grid
+    snapshot_ = std::make_unique<ObstacleGrid>(p.grid);
+    snapshot_planner_ = std::make_unique<OmplPlanner>(*snapshot_, p.planner);
     NODELET_INFO("ompl: %s %s, turning radius %.1f m, %.2f s per plan, grid %d x %d cells of %.2f m in %s",
                  p.planner.planner.c_str(), p.planner.reeds_shepp ? "Reeds-Shepp" : "Dubins", p.planner.turning_radius,
                  p.planner.plan_time, grid_->grid().width(), grid_->grid().height(), p.grid.resolution,
@@ -94,32 +99,11 @@ class OmplBehaviorNodelet : public damn_behaviors::Behavior {
       turn_->enabled = false;  // arrived or no goal: no opinion
       return goals_.tracker().count() > 0;
     }
-    if (const char* why = replanReason(p, now)) {
-      const Pose2D goal = goals_.tracker().current();
-      const OmplPlanResult r = planner_->plan(p, goal.x, goal.y);
-      ++plans_;
-      plan_ms_ = r.plan_ms;
-      plan_ms_max_ = std::max(plan_ms_max_, r.plan_ms);
-      status_ = r.status;
-      if (r.fallback) ++fallbacks_;
-      planned_at_ = now;
-      active_goal_ = static_cast<int>(goals_.tracker().index());
-      active_generation_ = goals_.generation();
-      nearest_ = 0;
-      path_ = r.path;
-      path_length_ = r.length;
-      publishPath(now);
-      if (!r.solved) {
-        ++failures_;
-        NODELET_WARN_THROTTLE(5.0, "ompl: no path to goal %zu at (%.1f, %.1f) (%s; replanning because: %s)",
-                              goals_.tracker().index(), goal.x, goal.y, r.status.c_str(), why);
-        return false;
-      }
-      NODELET_DEBUG("ompl: %s: path of %.1f m in %.0f ms", why, r.length, r.plan_ms);
-      reason_ = why;
-    }
+    if (pending_.valid() && pending_.wait_for(std::chrono::seconds(0)) == std::future_status::ready) takePlan(now);
+    if (!pending_.valid())
+      if (const char* why = replanReason(p, now)) startPlan(p, why);
     const FollowResult f = followPath(path_, p, p_.follow, nearest_);
-    if (!f.ok) return false;
+    if (!f.ok) return false;  // no path (yet): no opinion
     nearest_ = f.nearest;
     deviation_ = f.deviation;
     curvature_ = f.curvature;
@@ -127,6 +111,50 @@ class OmplBehaviorNodelet : public damn_behaviors::Behavior {
                  &turn_->votes);
     turn_->enabled = true;
     return true;
+  }
+
+  // OMPL plans on its own thread over a copy of the grid, so that the behavior keeps voting
+  // (pure pursuit on the current path, the veto on the live grid) while it plans: planning
+  // takes up to plan_time + fallback_time + simplify_time of wall time, several times that
+  // in sim time when the simulator runs faster than real time. A new goal drops the old
+  // path at once; a blocked or strayed-from path is followed until the new one arrives.
+  void startPlan(const Pose2D& p, const char* why) {
+    const Pose2D goal = goals_.tracker().current();
+    request_ = {static_cast<int>(goals_.tracker().index()), goals_.generation(), why, goal};
+    if (static_cast<int>(goals_.tracker().index()) != active_goal_ || goals_.generation() != active_generation_) {
+      path_.clear();
+      nearest_ = 0;
+    }
+    active_goal_ = request_.goal;
+    active_generation_ = request_.generation;
+    *snapshot_ = *grid_;  // under the mutex (vote)
+    const OmplPlanner* planner = snapshot_planner_.get();
+    pending_ = std::async(std::launch::async, [planner, p, goal] { return planner->plan(p, goal.x, goal.y); });
+  }
+
+  void takePlan(const ros::Time& now) {
+    const OmplPlanResult r = pending_.get();
+    ++plans_;
+    plan_ms_ = r.plan_ms;
+    plan_ms_max_ = std::max(plan_ms_max_, r.plan_ms);
+    status_ = r.status;
+    if (r.fallback) ++fallbacks_;
+    if (request_.goal != static_cast<int>(goals_.tracker().index()) || request_.generation != goals_.generation())
+      return;  // the goal changed meanwhile: replanned now ("new goal")
+    planned_at_ = now;
+    nearest_ = 0;
+    path_ = r.path;
+    path_length_ = r.length;
+    publishPath(now);
+    if (!r.solved) {
+      ++failures_;
+      path_.clear();  // replanned next cycle ("no path")
+      NODELET_WARN_THROTTLE(5.0, "ompl: no path to goal %d at (%.1f, %.1f) (%s; replanning because: %s)", request_.goal,
+                            request_.goal_xy.x, request_.goal_xy.y, r.status.c_str(), request_.why);
+      return;
+    }
+    NODELET_DEBUG("ompl: %s: path of %.1f m in %.0f ms", request_.why, r.length, r.plan_ms);
+    reason_ = request_.why;
   }
 
   void publishPath(const ros::Time& now) {
@@ -148,6 +176,7 @@ class OmplBehaviorNodelet : public damn_behaviors::Behavior {
   void diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat) override {
     stat.addf("goal", "%zu of %zu", goals_.tracker().index(), goals_.tracker().count());
     stat.add("planner status", status_);
+    stat.add("planning", pending_.valid());
     stat.addf("plan time (ms)", "%.1f", plan_ms_);
     stat.addf("plan time max (ms)", "%.1f", plan_ms_max_);
     stat.addf("path length (m)", "%.1f", path_length_);
@@ -177,6 +206,17 @@ class OmplBehaviorNodelet : public damn_behaviors::Behavior {
   std::string status_ = "not planned", reason_;
   double plan_ms_ = 0.0, plan_ms_max_ = 0.0, path_length_ = 0.0, deviation_ = 0.0, curvature_ = 0.0;
   std::uint64_t plans_ = 0, failures_ = 0, fallbacks_ = 0;
+  // The plan in progress (last member: its destructor waits for the thread, which reads
+  // snapshot_ through snapshot_planner_).
+  std::unique_ptr<ObstacleGrid> snapshot_;
+  std::unique_ptr<OmplPlanner> snapshot_planner_;
+  struct Request {
+    int goal = -1;
+    std::uint64_t generation = 0;
+    const char* why = "";
+    Pose2D goal_xy;
+  } request_;
+  std::future<OmplPlanResult> pending_;
 };
 
 }  // namespace damn_planners
