@@ -22,6 +22,8 @@ catkin_package(
 # Behavior algorithms: plain C++, no ROS types.
 add_library(damn_behaviors_core
   src/core/arc_evaluator.cpp
+  src/core/arc_voter.cpp
+  src/core/back_up.cpp
   src/core/clearance_grid.cpp
   src/core/coverage_grid.cpp
   src/core/field_of_regard_votes.cpp
@@ -66,7 +68,7 @@ if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
   catkin_add_gtest(test_behaviors_core
     test/test_arc_evaluator.cpp test/test_votes.cpp test/test_goal_seeking.cpp test/test_obstacle_memory.cpp test/test_ground_filter.cpp test/test_unit_resampling.cpp
-    test/test_field_of_regard_votes.cpp test/test_coverage_grid.cpp)
+    test/test_field_of_regard_votes.cpp test/test_coverage_grid.cpp test/test_back_up.cpp)
   target_link_libraries(test_behaviors_core damn_behaviors_core gtest_main)
   catkin_add_nosetests(test/test_regions.py)
   add_rostest(test/conformance.test)

@@ -9,6 +9,7 @@
   <arg name="output" default="screen"/>
   <arg name="wait_for_odom_subscribers" default="0" doc="hold sim time at 0 until this many odom subscribers"/>
   <arg name="wait_for_command_publishers" default="0" doc="...and this many damn/command or cmd_vel publishers"/>
+  <arg name="max_command_lag" default="0" doc="lockstep: hold sim time while the last command is older than this (sim s); 0 = off"/>
 
   <param name="/use_sim_time" value="true"/>
   <node pkg="damn_sim" type="sim_node" name="damn_sim" output="$(arg output)" required="$(arg required)">
@@ -19,5 +20,6 @@
     <param name="lidar/enabled" value="$(arg lidar)"/>
     <param name="wait_for_odom_subscribers" value="$(arg wait_for_odom_subscribers)"/>
     <param name="wait_for_command_publishers" value="$(arg wait_for_command_publishers)"/>
+    <param name="max_command_lag" value="$(arg max_command_lag)"/>
   </node>
 </launch>

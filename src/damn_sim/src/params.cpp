@@ -42,6 +42,7 @@ void VehicleParams::validate() const
   require(max_curvature * wheelbase < 10.0, "vehicle/max_curvature", "steering angle atan(wheelbase*max_curvature) must stay below 84 deg", max_curvature);
   require(1.0 / max_curvature > track / 2, "vehicle/max_curvature", "turn radius must exceed half the track", max_curvature);
   DAMN_POSITIVE("vehicle/", max_speed);
+  DAMN_NONNEG("vehicle/", max_reverse_speed);
   DAMN_POSITIVE("vehicle/", max_steer_rate);
   DAMN_POSITIVE("vehicle/", max_accel);
   DAMN_POSITIVE("vehicle/", max_decel);

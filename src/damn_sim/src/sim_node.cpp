@@ -62,6 +62,8 @@ void loadParams(const ros::NodeHandle& pnh, NodeParams& node, VehicleParams& veh
   param(pnh, "wait_for_odom_subscribers", node.wait_for_odom_subscribers);
   param(pnh, "wait_for_command_publishers", node.wait_for_command_publishers);
   param(pnh, "start_timeout", node.start_timeout);
+  param(pnh, "max_command_lag", node.max_command_lag);
+  param(pnh, "command_wait_timeout", node.command_wait_timeout);
   auto bad = [&](const char* name, const std::string& why) {
     throw std::invalid_argument(pnh.resolveName(name) + ": " + why);
   };
@@ -83,6 +85,10 @@ void loadParams(const ros::NodeHandle& pnh, NodeParams& node, VehicleParams& veh
     bad("wait_for_command_publishers", "must be >= 0");
   if (!std::isfinite(node.start_timeout) || node.start_timeout < 0)
     bad("start_timeout", "must be >= 0 wall s");
+  if (!std::isfinite(node.max_command_lag) || node.max_command_lag < 0)
+    bad("max_command_lag", "must be >= 0 s (0 = off)");
+  if (!std::isfinite(node.command_wait_timeout) || node.command_wait_timeout <= 0)
+    bad("command_wait_timeout", "must be > 0 wall s");
 
   const ros::NodeHandle v(pnh, "vehicle");
   param(v, "wheelbase", vehicle.wheelbase);
@@ -103,6 +109,7 @@ void loadParams(const ros::NodeHandle& pnh, NodeParams& node, VehicleParams& veh
   param(v, "roll_influence", vehicle.roll_influence);
   param(v, "max_curvature", vehicle.max_curvature);
   param(v, "max_speed", vehicle.max_speed);
+  param(v, "max_reverse_speed", vehicle.max_reverse_speed);
   param(v, "max_steer_rate", vehicle.max_steer_rate);
   param(v, "max_accel", vehicle.max_accel);
   param(v, "max_decel", vehicle.max_decel);
@@ -243,6 +250,7 @@ public:
     while (ros::ok())
     {
       queue->callAvailable();
+      waitForCommand(queue);
       sim_->step();
       ++step;
       const ros::Time now(sim_->time());
@@ -284,6 +292,41 @@ public:
   }
 
 private:
+  // Lockstep (~max_command_lag): hold sim time until the control loop has caught up.
+  void waitForCommand(ros::CallbackQueue* queue)
+  {
+    if (!(p_.max_command_lag > 0) || last_command_sim_ < 0 || command_wait_expired_)
+      return;
+    if (sim_->time() - last_command_sim_ <= p_.max_command_lag)
+      return;
+    const ros::WallTime start = ros::WallTime::now();
+    while (ros::ok() && sim_->time() - last_command_sim_ > p_.max_command_lag)
+    {
+      if ((ros::WallTime::now() - start).toSec() > p_.command_wait_timeout)
+      {
+        ROS_WARN("damn_sim: no command for %.1f wall s: lockstep (max_command_lag) off until the next command",
+                 p_.command_wait_timeout);
+        command_wait_expired_ = true;
+        break;
+      }
+      queue->callAvailable(ros::WallDuration(0.001));
+    }
+    held_wall_ += (ros::WallTime::now() - start).toSec();
+    ++held_count_;
+    if ((ros::WallTime::now() - last_hold_report_).toSec() >= 10.0)
+    {
+      ROS_INFO("damn_sim: lockstep held sim time %ld times (%.2f wall s in all) waiting for commands",
+               held_count_, held_wall_);
+      last_hold_report_ = ros::WallTime::now();
+    }
+  }
+
+  void noteCommand()
+  {
+    last_command_sim_ = sim_->time();
+    command_wait_expired_ = false;
+  }
+
   void waitForParticipants()
   {
     const ros::WallTime start = ros::WallTime::now();
@@ -308,6 +351,7 @@ private:
   void onCommand(const ros::MessageEvent<damn_msgs::Command const>& event)
   {
     const damn_msgs::Command& msg = *event.getMessage();
+    noteCommand();
     if (!msg.valid)
     {
       sim_->brake();
@@ -319,6 +363,7 @@ private:
   void onTwist(const ros::MessageEvent<geometry_msgs::Twist const>& event)
   {
     const geometry_msgs::Twist& msg = *event.getMessage();
+    noteCommand();
     const double v = msg.linear.x;
     double curvature = sim_->state().cmd_curvature;  // hold the curvature when (nearly) stopped
     if (std::abs(v) > 1e-3)
@@ -331,9 +376,9 @@ private:
     const std::string reason = sim_->setCommand(curvature, speed);
     if (!reason.empty())
       ROS_WARN_THROTTLE(1.0, "damn_sim: %s from %s rejected: %s", topic, publisher.c_str(), reason.c_str());
-    else if (speed < 0)
-      ROS_WARN_THROTTLE(1.0, "damn_sim: %s from %s: negative speed %.2f m/s clamped to 0 (no reverse)", topic,
-                        publisher.c_str(), speed);
+    else if (speed < -vehicle_params_.max_reverse_speed)
+      ROS_WARN_THROTTLE(1.0, "damn_sim: %s from %s: speed %.2f m/s clamped to -max_reverse_speed %.2f", topic,
+                        publisher.c_str(), speed, -vehicle_params_.max_reverse_speed);
   }
 
   void publishClock(const ros::Time& t)
@@ -480,6 +525,11 @@ private:
   }
 
   NodeParams p_;
+  double last_command_sim_ = -1.0;  // sim s of the last damn/command or cmd_vel; < 0: none yet
+  bool command_wait_expired_ = false;
+  long held_count_ = 0;
+  double held_wall_ = 0.0;
+  ros::WallTime last_hold_report_;
   VehicleParams vehicle_params_;
   LidarParams lidar_params_;
   CameraParams camera_params_;

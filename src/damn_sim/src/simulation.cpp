@@ -190,7 +190,7 @@ std::string Simulation::setCommand(double curvature, double speed)
   }
   std::string reason;
   cmd_curvature_ = std::max(-params_.max_curvature, std::min(params_.max_curvature, curvature));
-  cmd_speed_ = std::max(0.0, std::min(params_.max_speed, speed));
+  cmd_speed_ = std::max(-params_.max_reverse_speed, std::min(params_.max_speed, speed));
   last_command_time_ = time_;
   braking_ = false;
   return reason;
@@ -229,7 +229,7 @@ void Simulation::updateControl()
   const double v_ref = braking_ ? 0.0 : cmd_speed_;
   const double err = v_ref - v;
   double accel = p.speed_kp * err + speed_integral_;
-  const bool stop = v_ref < 1e-3 && std::abs(v) < 0.3;
+  const bool stop = std::abs(v_ref) < 1e-3 && std::abs(v) < 0.3;
   if (stop)
   {
     speed_integral_ = 0.0;

@@ -117,7 +117,24 @@ TEST(Simulation, CurvatureAndSpeedAreClampedToTheLimits)
   EXPECT_DOUBLE_EQ(sim.state().cmd_curvature, p.max_curvature);
   EXPECT_DOUBLE_EQ(sim.state().cmd_speed, p.max_speed);
   sim.setCommand(0.0, -3.0);
-  EXPECT_DOUBLE_EQ(sim.state().cmd_speed, 0.0);
+  EXPECT_DOUBLE_EQ(sim.state().cmd_speed, -p.max_reverse_speed);
+  p.max_reverse_speed = 0.0;  // a vehicle that cannot reverse
+  Simulation forward_only(flatWorld(), p, kDt);
+  forward_only.setCommand(0.0, -3.0);
+  EXPECT_DOUBLE_EQ(forward_only.state().cmd_speed, 0.0);
+}
+
+TEST(Simulation, ReversesAlongTheSameCircle)
+{
+  // Backing up with curvature k > 0 moves back along the left circle: x decreases, and the
+  // yaw rate is k * v < 0 (the nose swings right), REP 103.
+  VehicleParams p;
+  Simulation sim(flatWorld(), p, kDt);
+  drive(sim, 0.1, -1.0, 6.0);
+  EXPECT_NEAR(sim.state().speed, -1.0, 0.1);
+  EXPECT_LT(sim.state().pose.getOrigin().x(), -2.0);
+  EXPECT_GT(sim.state().pose.getOrigin().y(), 0.0);
+  EXPECT_LT(sim.state().angular_velocity.z(), 0.0);
 }
 
 TEST(Simulation, SteeringIsRateLimited)

@@ -25,6 +25,13 @@ struct GoalSeekingParams {
 // k = 2 y / (x^2 + y^2); a goal behind the vehicle gives the tightest turn towards it.
 double purePursuitCurvature(double x, double y, double max_curvature);
 
+// While the vehicle backs up (speed below -0.1 m/s, e.g. out of a dead end: back_up.h),
+// curvature k swings the nose towards -k, so the curvature that turns it towards the goal
+// is the opposite of the forward one.
+inline double towardsGoal(double forward_curvature, double speed) {
+  return speed < -0.1 ? -forward_curvature : forward_curvature;
+}
+
 class GoalTracker {
  public:
   void setGoals(const std::vector<Pose2D>& goals);

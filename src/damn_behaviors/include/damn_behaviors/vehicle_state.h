@@ -26,6 +26,9 @@ class VehicleState {
   double speed() const { return speed_; }       // m/s, forward
   // The commanded curvature if a command was seen, else the odometry's yaw rate / speed.
   double curvature() const;
+  // The curvature actually driven (odometry yaw rate / speed; the commanded one when nearly
+  // stopped): steering is rate-limited, so it lags the command.
+  double measuredCurvature() const;
   ros::Time stamp() const { return stamp_; }
 
  private:

@@ -1,7 +1,7 @@
 // damn_behaviors/Geofence: keeps the vehicle inside its operating area. The area's boundary
 // (a polygon in the map frame, from ~polygon or a latched geometry_msgs/PolygonStamped on
 // `geofence`) is treated as a wall no sensor sees: its points go through the same arc
-// evaluation and votes as obstacle avoidance's (arc_evaluator.h, obstacle_votes.h).
+// evaluation, turn and speed votes and backing up as obstacle avoidance's (arc_voter.h).
 #include <geometry_msgs/PolygonStamped.h>
 #include <pluginlib/class_list_macros.hpp>
 #include <tf2/utils.h>
@@ -12,8 +12,8 @@
 #include <cmath>
 
 #include "damn_arbiter/ros_params.h"
-#include "damn_behaviors/arc_evaluator.h"
 #include "damn_behaviors/arc_params_ros.h"
+#include "damn_behaviors/arc_voter.h"
 #include "damn_behaviors/behavior.h"
 #include "damn_behaviors/point_list_param.h"
 #include "damn_behaviors/vehicle_state.h"
@@ -24,7 +24,7 @@ class GeofenceNodelet : public Behavior {
   void setup(ros::NodeHandle& nh, ros::NodeHandle& pnh) override {
     using damn_arbiter::failParam;
     using damn_arbiter::readParam;
-    readArcVoteParams(pnh, &arc_, &votes_);
+    readArcVoteParams(pnh, &arc_, &votes_, &back_up_);
     readParam(pnh, "spacing", &spacing_);
     readParam(pnh, "map_frame", &map_frame_);
     readParam(pnh, "base_frame", &base_frame_);
@@ -37,8 +37,9 @@ class GeofenceNodelet : public Behavior {
       setBoundary(polygon);
     }
     turn_ = &addSpace("turn", -0.2, 0.2, 81);
+    speed_ = &addSpace("speed", -1.0, 5.0, 61);
     arc_.max_curvature = std::max(std::abs(turn_->min), std::abs(turn_->max));
-    evaluator_ = std::make_unique<ArcEvaluator>(arc_);
+    voter_ = std::make_unique<ArcVoter>(arc_, votes_, back_up_);
     tf_ = std::make_unique<tf2_ros::Buffer>();
     listener_ = std::make_unique<tf2_ros::TransformListener>(*tf_, nh);
     vehicle_.subscribe(nh, &mutex(), [this](const std::string& s, const std::string& r) { reportBadInput(s, r); });
@@ -70,7 +71,7 @@ class GeofenceNodelet : public Behavior {
     setBoundary(polygon);
   }
 
-  bool vote(const ros::Time&) override {
+  bool vote(const ros::Time& now) override {
     if (boundary_.empty()) return false;
     Pose2D pose;
     try {
@@ -89,20 +90,26 @@ class GeofenceNodelet : public Behavior {
       toLocal(pose, p.x, p.y, &x, &y);
       if (x * x + y * y <= reach2) local_.push_back({static_cast<float>(x), static_cast<float>(y)});
     }
-    evaluator_->setObstacles(local_);
-    evaluator_->freeDistances(turn_->values, &free_);
-    turnVotes(votes_, free_, vehicle_.speed(), &turn_->votes);
+    voter_->vote(local_, now.toSec(), pose, vehicle_.speed(), vehicle_.curvature(), vehicle_.measuredCurvature(),
+                 turn_->values, speed_->values,
+                 &turn_->votes, &speed_->votes);
     return true;
+  }
+
+  void diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat) override {
+    stat.add("boundary points", boundary_.size());
+    stat.add("backing up", voter_->backingUp());
+    stat.add("back-up manoeuvres", voter_->manoeuvres());
   }
 
   ArcEvaluatorParams arc_;
   ObstacleVoteParams votes_;
+  BackUpParams back_up_;
   double spacing_ = 0.2;  // m between boundary points
   std::string map_frame_ = "map", base_frame_ = "base_link";
   std::vector<Point2> boundary_, local_;
-  std::vector<double> free_;
-  Space* turn_ = nullptr;
-  std::unique_ptr<ArcEvaluator> evaluator_;
+  Space *turn_ = nullptr, *speed_ = nullptr;
+  std::unique_ptr<ArcVoter> voter_;
   std::unique_ptr<tf2_ros::Buffer> tf_;
   std::unique_ptr<tf2_ros::TransformListener> listener_;
   VehicleState vehicle_;

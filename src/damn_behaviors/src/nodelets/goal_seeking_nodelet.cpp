@@ -1,6 +1,6 @@
 // damn_behaviors/GoalSeeking: pure pursuit towards a list of goal points in the map frame
 // (core: goal_seeking.h; goal sources: goal_input.h), as Gaussian turn votes and speed votes
-// that slow down at the end.
+// that slow down at the end. Subscribes odom only to know whether the vehicle backs up.
 #include <pluginlib/class_list_macros.hpp>
 #include <std_msgs/UInt32.h>
 #include <tf2/utils.h>
@@ -15,6 +15,7 @@
 #include "damn_behaviors/gaussian_votes.h"
 #include "damn_behaviors/goal_input.h"
 #include "damn_behaviors/goal_seeking.h"
+#include "damn_behaviors/vehicle_state.h"
 
 namespace damn_behaviors {
 
@@ -39,6 +40,7 @@ class GoalSeekingNodelet : public Behavior {
     tf_ = std::make_unique<tf2_ros::Buffer>();
     listener_ = std::make_unique<tf2_ros::TransformListener>(*tf_, nh);
     progress_pub_ = nh.advertise<std_msgs::UInt32>("damn/goal_seeking/reached", 1, true);
+    vehicle_.subscribe(nh, &mutex(), [this](const std::string& s, const std::string& r) { reportBadInput(s, r); });
   }
 
   bool vote(const ros::Time&) override {
@@ -66,7 +68,7 @@ class GoalSeekingNodelet : public Behavior {
     }
     double gx, gy;
     toLocal(pose, goals_.tracker().current().x, goals_.tracker().current().y, &gx, &gy);
-    desired_curvature_ = purePursuitCurvature(gx, gy, p_.max_curvature);
+    desired_curvature_ = towardsGoal(purePursuitCurvature(gx, gy, p_.max_curvature), vehicle_.speed());
     gaussianVotes(turn_->values, desired_curvature_, p_.turn_width, &turn_->votes);
     desired_speed_ = std::min(p_.cruise_speed, std::sqrt(2.0 * p_.approach_decel * goals_.tracker().remaining(pose)));
     gaussianVotes(speed_->values, desired_speed_, p_.speed_width, &speed_->votes);
@@ -86,6 +88,7 @@ class GoalSeekingNodelet : public Behavior {
   std::unique_ptr<tf2_ros::Buffer> tf_;
   std::unique_ptr<tf2_ros::TransformListener> listener_;
   ros::Publisher progress_pub_;
+  VehicleState vehicle_;  // odometry: backing up or not
   double desired_curvature_ = 0.0, desired_speed_ = 0.0;
 };
 

@@ -1,7 +1,7 @@
 // damn_behaviors/ObstacleAvoidance (paper, sec. 2.2, Figure 4): obstacle points from one or
 // more PointCloud2 topics (~clouds, any frame, via tf2, cloud_obstacles.h), ground removed, remembered in the odom frame as the vehicle
-// moves; each cycle every candidate arc is evaluated for free distance and voted on
-// (core: obstacle_memory.h, arc_evaluator.h, obstacle_votes.h).
+// moves; each cycle every candidate arc is evaluated for free distance and voted on, and
+// the vehicle backs out of dead ends (core: obstacle_memory.h, arc_voter.h).
 #include <pluginlib/class_list_macros.hpp>
 #include <sensor_msgs/PointCloud2.h>
 
@@ -10,12 +10,11 @@
 #include <cmath>
 
 #include "damn_arbiter/ros_params.h"
-#include "damn_behaviors/arc_evaluator.h"
 #include "damn_behaviors/arc_params_ros.h"
+#include "damn_behaviors/arc_voter.h"
 #include "damn_behaviors/behavior.h"
 #include "damn_behaviors/cloud_obstacles.h"
 #include "damn_behaviors/obstacle_memory.h"
-#include "damn_behaviors/obstacle_votes.h"
 #include "damn_behaviors/vehicle_state.h"
 
 namespace damn_behaviors {
@@ -24,7 +23,7 @@ class ObstacleAvoidanceNodelet : public Behavior {
   void setup(ros::NodeHandle& nh, ros::NodeHandle& pnh) override {
     using damn_arbiter::failParam;
     using damn_arbiter::readParam;
-    readArcVoteParams(pnh, &arc_, &votes_);
+    readArcVoteParams(pnh, &arc_, &votes_, &back_up_);
     readParam(pnh, "memory/resolution", &memory_params_.resolution);
     readParam(pnh, "memory/max_age", &memory_params_.max_age);
     readParam(pnh, "memory/radius", &memory_params_.radius);
@@ -34,9 +33,9 @@ class ObstacleAvoidanceNodelet : public Behavior {
     if (memory_params_.max_age < 0) failParam("memory/max_age", "must be >= 0 s");
 
     turn_ = &addSpace("turn", -0.2, 0.2, 81);
-    speed_ = &addSpace("speed", 0.0, 5.0, 51);
+    speed_ = &addSpace("speed", -1.0, 5.0, 61);
     arc_.max_curvature = std::max(std::abs(turn_->min), std::abs(turn_->max));
-    evaluator_ = std::make_unique<ArcEvaluator>(arc_);
+    voter_ = std::make_unique<ArcVoter>(arc_, votes_, back_up_);
     memory_ = std::make_unique<ObstacleMemory>(memory_params_);
     cloud_.start(nh, [this](const std::string& s, const std::string& r) {
       std::lock_guard<std::mutex> lock(mutex());
@@ -94,16 +93,10 @@ class ObstacleAvoidanceNodelet : public Behavior {
       base_points_[i] = {static_cast<float>(x), static_cast<float>(y)};
     }
     const auto t0 = std::chrono::steady_clock::now();
-    evaluator_->setObstacles(base_points_);
-    evaluator_->freeDistances(turn_->values, &free_);
+    voter_->vote(base_points_, now.toSec(), pose, vehicle_.speed(), vehicle_.curvature(), vehicle_.measuredCurvature(),
+                 turn_->values,
+                 speed_->values, &turn_->votes, &speed_->votes);
     eval_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-    turnVotes(votes_, free_, vehicle_.speed(), &turn_->votes);
-    // Speed: the free distance of the arc being driven (the commanded curvature).
-    const double k = vehicle_.curvature();
-    const auto nearest = std::min_element(turn_->values.begin(), turn_->values.end(),
-                                          [k](double x, double y) { return std::abs(x - k) < std::abs(y - k); });
-    safe_speed_ = safeSpeed(votes_, free_[static_cast<std::size_t>(nearest - turn_->values.begin())]);
-    speedVotes(speed_->values, safe_speed_, &speed_->votes);
     return true;
   }
 
@@ -111,7 +104,9 @@ class ObstacleAvoidanceNodelet : public Behavior {
     stat.add("remembered obstacle cells", memory_->size());
     stat.add("obstacle points in last cloud", last_obstacles_);
     stat.addf("arc evaluation (ms)", "%.2f", eval_ms_);
-    stat.addf("safe speed on current arc (m/s)", "%.2f", safe_speed_);
+    stat.addf("safe speed on current arc (m/s)", "%.2f", voter_->safeSpeed());
+    stat.add("backing up", voter_->backingUp());
+    stat.add("back-up manoeuvres", voter_->manoeuvres());
     stat.addf("cloud processing mean (ms)", "%.2f", clouds_ ? cloud_ms_sum_ / clouds_ : 0.0);
     stat.add("clouds processed", clouds_total_ += clouds_);
     clouds_ = 0;
@@ -120,20 +115,20 @@ class ObstacleAvoidanceNodelet : public Behavior {
 
   ArcEvaluatorParams arc_;
   ObstacleVoteParams votes_;
+  BackUpParams back_up_;
   ObstacleMemoryParams memory_params_;
   CloudObstacles cloud_;  // only touched by onCloud (under cloud_mutex_) after setup
   std::mutex cloud_mutex_;
   std::vector<std::string> cloud_topics_{"points"};
   std::vector<ros::Subscriber> cloud_subs_;
   Space *turn_ = nullptr, *speed_ = nullptr;
-  std::unique_ptr<ArcEvaluator> evaluator_;
+  std::unique_ptr<ArcVoter> voter_;
   std::unique_ptr<ObstacleMemory> memory_;
   VehicleState vehicle_;
   ros::Time last_cloud_;
   std::size_t last_obstacles_ = 0;
   std::vector<Point2> odom_points_, base_points_;
-  std::vector<double> free_;
-  double eval_ms_ = 0.0, safe_speed_ = 0.0, cloud_ms_sum_ = 0.0;
+  double eval_ms_ = 0.0, cloud_ms_sum_ = 0.0;
   std::uint64_t clouds_ = 0, clouds_total_ = 0;
 };
 

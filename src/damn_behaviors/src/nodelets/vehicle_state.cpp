@@ -47,7 +47,12 @@ void VehicleState::onCommand(const damn_msgs::Command::ConstPtr& msg) {
 
 double VehicleState::curvature() const {
   if (has_command_) return command_curvature_;
-  return std::abs(speed_) > 0.1 ? yaw_rate_ / speed_ : 0.0;
+  return measuredCurvature();
+}
+
+double VehicleState::measuredCurvature() const {
+  if (std::abs(speed_) > 0.1) return yaw_rate_ / speed_;
+  return has_command_ ? command_curvature_ : 0.0;
 }
 
 }  // namespace damn_behaviors

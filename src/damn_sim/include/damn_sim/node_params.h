@@ -25,6 +25,13 @@ struct NodeParams
   int wait_for_odom_subscribers = 0;
   int wait_for_command_publishers = 0;
   double start_timeout = 30.0;     // wall s
+  // Lockstep: > 0 holds sim time while the last damn/command (or cmd_vel) arrived more than
+  // this many sim seconds ago, so that a loaded machine slows the simulation down instead
+  // of letting the vehicle drive on stale commands. Only once a first command has arrived;
+  // after command_wait_timeout wall seconds without one the simulation goes on (and the
+  // vehicle's command_timeout brakes it). 0 = off: sim time is paced by the wall clock only.
+  double max_command_lag = 0.0;    // sim s
+  double command_wait_timeout = 5.0;  // wall s
 };
 
 }  // namespace damn_sim

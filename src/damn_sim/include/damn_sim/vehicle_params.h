@@ -26,7 +26,8 @@ struct VehicleParams
   double wheel_friction = 2.0;          // Bullet friction slip (tyre/ground friction coefficient)
   double roll_influence = 0.1;          // 0..1, lowers the roll torque of side forces (Bullet)
   double max_curvature = 0.2;           // 1/m, |curvature| limit (commands are clamped)
-  double max_speed = 5.0;               // m/s, speed limit (commands are clamped to [0, max])
+  double max_speed = 5.0;               // m/s, speed limit (commands are clamped to [-max_reverse_speed, max])
+  double max_reverse_speed = 1.5;       // m/s, backwards speed limit; 0 = the vehicle cannot reverse
   double max_steer_rate = 0.5;          // rad/s, rate limit of the bicycle-model steering angle
   double max_accel = 1.0;               // m/s^2, acceleration limit
   double max_decel = 3.0;               // m/s^2, braking deceleration limit

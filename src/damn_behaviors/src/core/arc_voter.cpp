@@ -1,0 +1,115 @@
+#include "damn_behaviors/arc_voter.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace damn_behaviors {
+
+ArcVoter::ArcVoter(const ArcEvaluatorParams& arc, const ObstacleVoteParams& votes, const BackUpParams& back_up)
+    : arc_(arc),
+      votes_(votes),
+      forward_eval_(arc),
+      rear_eval_(mirroredForBackingUp(arc)),
+      probe_eval_(arc),
+      back_up_(back_up, votes),
+      max_back_(back_up.max_distance) {}
+
+void ArcVoter::backUpPreference(const std::vector<Point2>& obstacles, const std::vector<double>& curvatures) {
+  // Nine backward arcs across the range; each backs up as far as its rear allows (at most
+  // max_distance), and scores the longest forward free distance from where it ends.
+  const std::size_t n = curvatures.size();
+  constexpr int kProbes = 9;
+  std::vector<double> probe_k(kProbes), score(kProbes);
+  for (int j = 0; j < kProbes; ++j) {
+    const std::size_t i = (n - 1) * j / (kProbes - 1);
+    probe_k[j] = curvatures[i];
+    const double back = std::max(0.0, std::min(rear_[i] - 0.5, max_back_));
+    // Backwards along k: the mirror image of the forward arc; the nose swings towards -k.
+    const Pose2D f = arcPose(probe_k[j], back);
+    const Pose2D end{-f.x, f.y, -f.yaw};
+    probe_points_.resize(obstacles.size());
+    for (std::size_t q = 0; q < obstacles.size(); ++q) {
+      double x, y;
+      toLocal(end, obstacles[q].x, obstacles[q].y, &x, &y);
+      probe_points_[q] = {static_cast<float>(x), static_cast<float>(y)};
+    }
+    probe_eval_.setObstacles(probe_points_);
+    probe_eval_.freeDistances(probe_k, &probe_free_);
+    score[j] = *std::max_element(probe_free_.begin(), probe_free_.end());
+  }
+  // Interpolated onto every curvature; +1 for a place with an arc free to the horizon.
+  preference_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double u = static_cast<double>(i) * (kProbes - 1) / static_cast<double>(n - 1);
+    const int j = std::min(kProbes - 2, static_cast<int>(u));
+    const double s = score[j] + (score[j + 1] - score[j]) * (u - j);
+    preference_[i] = static_cast<float>(-1.0 + 2.0 * std::min(1.0, s / arc_.horizon));
+  }
+}
+
+void ArcVoter::vote(const std::vector<Point2>& points, double t, const Pose2D& pose, double speed, double curvature,
+                    double measured, const std::vector<double>& curvatures, const std::vector<double>& speeds,
+                    std::vector<float>* turn_votes, std::vector<float>* speed_votes) {
+  // The remembered dead ends are obstacles too (back_up.h).
+  back_up_.deadEnds(t, &dead_ends_);
+  const std::vector<Point2>* obstacles = &points;
+  forward_eval_.setObstacles(points);
+  if (!dead_ends_.empty()) {
+    forward_eval_.freeDistances(curvatures, &without_dead_ends_);
+    with_dead_ends_ = points;
+    for (const Point2& p : dead_ends_) {
+      double x, y;
+      toLocal(pose, p.x, p.y, &x, &y);
+      with_dead_ends_.push_back({static_cast<float>(x), static_cast<float>(y)});
+    }
+    obstacles = &with_dead_ends_;
+    forward_eval_.setObstacles(*obstacles);
+  }
+  forward_eval_.freeDistances(curvatures, &forward_);
+  // The arcs being driven (commanded and measured) and the lower of their safe speeds.
+  auto nearestTo = [&curvatures](double k) {
+    return static_cast<std::size_t>(
+        std::min_element(curvatures.begin(), curvatures.end(),
+                         [k](double a, double b) { return std::abs(a - k) < std::abs(b - k); }) -
+        curvatures.begin());
+  };
+  const std::size_t nearest = nearestTo(curvature), driven = nearestTo(measured);
+  safe_speed_ = std::min(damn_behaviors::safeSpeed(votes_, forward_[nearest]),
+                         damn_behaviors::safeSpeed(votes_, forward_[driven]));
+  rear_.clear();
+  if (back_up_.needsRear(forward_, speed, safe_speed_)) {
+    // Backing away cannot hit what is ahead of the front bumper (the vehicle may have
+    // stopped within the margin of it), so those points are left out.
+    mirrored_.clear();
+    const float ahead = static_cast<float>(arc_.front + 0.2);
+    for (const Point2& p : *obstacles)
+      if (p.x <= ahead) mirrored_.push_back({-p.x, p.y});
+    rear_eval_.setObstacles(mirrored_);
+    rear_eval_.freeDistances(curvatures, &rear_);
+  }
+  // The dead-end wall goes just beyond the footprint's clearance zone (circles + margin).
+  const double reach = arc_.front + forward_eval_.circleRadius() + arc_.margin;
+  const bool backing = back_up_.update(t, forward_, rear_, speed, safe_speed_, pose, reach);
+  if (backing) {
+    backUpPreference(*obstacles, curvatures);
+    back_up_.backingTurnVotes(rear_, speed, preference_, turn_votes);
+  } else if (!rear_.empty() && speed < -back_up_.params().stopped_speed) {
+    // Another behavior backs the vehicle up: what matters now is behind it.
+    turnVotes(votes_, rear_, speed, turn_votes);
+  } else {
+    turnVotes(votes_, forward_, speed, turn_votes);
+    // An arc that ends at a remembered dead end leads back into it: strongly against (not a
+    // veto, which could leave nothing to choose).
+    if (!dead_ends_.empty())
+      for (std::size_t i = 0; i < forward_.size(); ++i)
+        if (forward_[i] < without_dead_ends_[i] - 1e-9) (*turn_votes)[i] = std::min((*turn_votes)[i], -0.999f);
+  }
+  if (!speed_votes) return;
+  // Speed: the free distance of the arc being driven, ahead and (if evaluated) behind.
+  const double rear_safe = rear_.empty() ? -1.0
+                                         : std::min(damn_behaviors::safeSpeed(votes_, rear_[nearest]),
+                                                    damn_behaviors::safeSpeed(votes_, rear_[driven]));
+  back_up_.speedVotes(speeds, safe_speed_, rear_safe, speed_votes);
+}
+
+}  // namespace damn_behaviors
