@@ -13,11 +13,11 @@ WS = os.path.normpath(os.path.join(rospkg.RosPack().get_path('damn_behaviors'), 
 WORLDS = os.path.join(rospkg.RosPack().get_path('damn_sim'), 'worlds')
 
 
-def batch(worlds, mode, weights=''):
+def batch(worlds, mode, weights='', config=os.path.join(WS, 'config', 'demo.yaml'), timeout=120):
     out = tempfile.mkdtemp(prefix='damn_closed_loop_%s_' % mode)
     args = ['rosrun', 'damn_sim', 'run_batch'] + worlds + [
-        '--real-time-factor', '4', '--timeout', '120', '--out-dir', out,
-        '--arg', 'driver:=damn', '--arg', 'behaviors_config:=' + os.path.join(WS, 'config', 'demo.yaml'),
+        '--real-time-factor', '4', '--timeout', str(timeout), '--out-dir', out,
+        '--arg', 'driver:=damn', '--arg', 'behaviors_config:=' + config,
         '--arg', 'mode:=' + mode]
     if weights:
         args += ['--arg', 'weights:=' + weights]
@@ -39,3 +39,21 @@ class TestClosedLoop(unittest.TestCase):
             for world, r in results.items():
                 self.assertTrue(r['reached_goal'], '%s %s: %s' % (weights, world, r['outcome']))
                 self.assertEqual(r['collisions'], 0, '%s %s' % (weights, world))
+
+    def test_backing_up_gets_out_of_a_dead_end_and_forward_only_does_not(self):
+        world = os.path.join(os.path.dirname(os.path.abspath(__file__)), 'worlds', 'dead_end.yaml')
+        r = batch([world], 'damn', timeout=90)['dead_end.yaml']
+        self.assertTrue(r['reached_goal'], r)
+        self.assertEqual(r['collisions'], 0, r)
+        # The same behaviors, forward only: stuck at the end wall until the timeout.
+        with open(os.path.join(WS, 'config', 'demo.yaml')) as f:
+            config = yaml.safe_load(f)
+        for behavior in ('obstacle_avoidance', 'geofence'):
+            config.setdefault(behavior, {})['back_up'] = {'enabled': False}
+        path = os.path.join(tempfile.mkdtemp(prefix='damn_forward_only_'), 'forward_only.yaml')
+        with open(path, 'w') as f:
+            yaml.safe_dump(config, f)
+        r = batch([world], 'damn', config=path, timeout=40)['dead_end.yaml']
+        self.assertFalse(r['reached_goal'], r)
+        self.assertEqual(r['outcome'], 'timeout', r)
+        self.assertEqual(r['collisions'], 0, r)

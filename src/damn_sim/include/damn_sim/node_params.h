@@ -31,7 +31,7 @@ struct NodeParams
   // after command_wait_timeout wall seconds without one the simulation goes on (and the
   // vehicle's command_timeout brakes it). 0 = off: sim time is paced by the wall clock only.
   double max_command_lag = 0.0;    // sim s
-  double command_wait_timeout = 5.0;  // wall s
+  double command_wait_timeout = 1.0;  // wall s
 };
 
 }  // namespace damn_sim
