@@ -25,13 +25,14 @@ turn_arbiter:
     ompl:               {weight: 0.6}
 speed_arbiter:
   space: speed
-  min: 0.0
+  min: -1.0        # m/s; negative = backing up (out of dead ends: damn_behaviors back_up)
   max: 5.0
-  count: 51
+  count: 61
   rate: 10.0
   smoothing_sigma: 0.1
   vote_timeout: 1.0
   behaviors:
+    geofence:           {weight: 0.25, veto: true}
     obstacle_avoidance: {weight: 0.75, veto: true, safety: true}
     limit_turn:         {weight: 0.1, veto: true, safety: true}
     goal_seeking:       {weight: 0.25}

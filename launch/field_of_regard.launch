@@ -21,6 +21,7 @@
   <arg name="mount_height" default="2.0"/>
   <arg name="manager" default="damn_manager"/>
   <arg name="output" default="log"/>
+  <arg name="rviz" default="false" doc="also start rviz with src/damn_rviz/rviz/field_of_regard.rviz"/>
 
   <include file="$(dirname)/scenario.launch">
     <arg name="world" value="$(arg world)"/>
@@ -68,4 +69,5 @@
     <node pkg="nodelet" type="nodelet" name="look_at_goal" args="load damn_behaviors/LookAtGoal $(arg manager)" required="true"/>
   </group>
 
+  <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find damn_rviz)/rviz/field_of_regard.rviz"/>
 </launch>
