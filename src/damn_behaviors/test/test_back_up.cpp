@@ -54,16 +54,19 @@ TEST(BackUp, MirroredEvaluatorSeesWhatIsBehind) {
   ArcEvaluator ahead(small_margin);
   ahead.setObstacles(wallAhead(p.front + 4.0));
   std::vector<Point2> mirrored;
-  mirrorPoints(wallAhead(-(p.rear + 4.0)), &mirrored);
+  mirrorPoints(wallAhead(-(p.rear + 4.0)), 1e9, &mirrored);
   rear.setObstacles(mirrored);
   EXPECT_NEAR(rear.freeDistance(0.0), ahead.freeDistance(0.0), 1e-9);
   EXPECT_GT(rear.freeDistance(0.0), 2.0);
   EXPECT_LT(rear.freeDistance(0.0), 4.0);
   for (double k : {-0.05, 0.05}) EXPECT_LT(rear.freeDistance(k), p.horizon) << "k " << k;
   // ... and nothing ahead is in the way backwards.
-  mirrorPoints(wallAhead(6.0), &mirrored);
+  mirrorPoints(wallAhead(6.0), 1e9, &mirrored);
   rear.setObstacles(mirrored);
   EXPECT_DOUBLE_EQ(rear.freeDistance(0.0), p.horizon);
+  // Points beyond max_x (ahead of the bumper) are left out.
+  mirrorPoints(wallAhead(-(p.rear + 4.0)), -(p.rear + 5.0), &mirrored);
+  EXPECT_TRUE(mirrored.empty());
 }
 
 TEST(BackUp, StartsOnlyWhenStoppedAndBlockedForStuckTime) {

@@ -43,7 +43,8 @@ struct BackUpParams {
 // The evaluator parameters (margin at most kBackingMargin) and obstacle points for backward arcs.
 constexpr double kBackingMargin = 0.1;  // m
 ArcEvaluatorParams mirroredForBackingUp(const ArcEvaluatorParams& p);
-void mirrorPoints(const std::vector<Point2>& in, std::vector<Point2>* out);
+// The points with x <= max_x (base_link), mirrored in x.
+void mirrorPoints(const std::vector<Point2>& in, double max_x, std::vector<Point2>* out);
 
 class BackUp {
  public:

@@ -80,10 +80,7 @@ void ArcVoter::vote(const std::vector<Point2>& points, double t, const Pose2D& p
   if (back_up_.needsRear(forward_, speed, safe_speed_)) {
     // Backing away cannot hit what is ahead of the front bumper (the vehicle may have
     // stopped within the margin of it), so those points are left out.
-    mirrored_.clear();
-    const float ahead = static_cast<float>(arc_.front + 0.2);
-    for (const Point2& p : *obstacles)
-      if (p.x <= ahead) mirrored_.push_back({-p.x, p.y});
+    mirrorPoints(*obstacles, arc_.front + 0.2, &mirrored_);
     rear_eval_.setObstacles(mirrored_);
     rear_eval_.freeDistances(curvatures, &rear_);
   }

@@ -27,9 +27,10 @@ ArcEvaluatorParams mirroredForBackingUp(const ArcEvaluatorParams& p) {
   return m;
 }
 
-void mirrorPoints(const std::vector<Point2>& in, std::vector<Point2>* out) {
-  out->resize(in.size());
-  for (std::size_t i = 0; i < in.size(); ++i) (*out)[i] = {-in[i].x, in[i].y};
+void mirrorPoints(const std::vector<Point2>& in, double max_x, std::vector<Point2>* out) {
+  out->clear();
+  for (const Point2& p : in)
+    if (p.x <= max_x) out->push_back({-p.x, p.y});
 }
 
 double BackUp::best(const std::vector<double>& d) {
@@ -70,11 +71,9 @@ bool BackUp::update(double t, const std::vector<double>& forward, const std::vec
     ++manoeuvres_;
     if (p_.dead_end_width > 0 && p_.dead_end_memory > 0) {
       // The wall: across the axis, just ahead of the footprint's front.
-      double cx, cy, ax, ay, bx, by;
-      toParent(pose, front + 0.5, 0.0, &cx, &cy);
+      double ax, ay, bx, by;
       toParent(pose, front + 0.5, 0.5 * p_.dead_end_width, &ax, &ay);
       toParent(pose, front + 0.5, -0.5 * p_.dead_end_width, &bx, &by);
-      (void)cx, (void)cy;
       dead_ends_.push_back({t, {static_cast<float>(ax), static_cast<float>(ay)}, {static_cast<float>(bx), static_cast<float>(by)}});
     }
     return true;
