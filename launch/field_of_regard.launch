@@ -34,6 +34,8 @@
     <arg name="behaviors_config" value="$(arg config)"/>
     <arg name="manager" value="$(arg manager)"/>
     <arg name="output" value="$(arg output)"/>
+    <!-- the behaviors' nodelet manager and the coverage_monitor: the monitor must see the start -->
+    <arg name="wait_for_odom_subscribers" value="2"/>
   </include>
   <!-- The sim's camera at the pan/tilt unit's mount. -->
   <param name="damn_sim/camera/mount_x" value="$(arg mount_x)"/>

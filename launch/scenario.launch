@@ -27,6 +27,7 @@
   <arg name="goal_seeking" default="true" doc="driver:=damn: start goal seeking with the other behaviors"/>
   <arg name="extra_launch" default="" doc="driver:=damn: one more launch file to include, e.g. a planner behavior ('' = none); it must declare the arg `manager`"/>
   <arg name="output" default="log"/>
+  <arg name="wait_for_odom_subscribers" default="1" doc="sim time starts once this many nodes subscribe to odom (the behaviors' nodelet manager, plus any observer that must see the start)"/>
   <arg name="max_command_lag" default="0.3" doc="lockstep: the simulator holds sim time while the last command is older than this (sim s; 3 arbiter cycles), so that a loaded machine slows the run down instead of changing its outcome; 0 = off"/>
 
   <include file="$(find damn_sim)/launch/sim.launch">
@@ -36,8 +37,8 @@
     <arg name="lidar" value="$(arg lidar)"/>
     <arg name="config" value="$(arg sim_config)"/>
     <arg name="output" value="$(arg output)"/>
-    <!-- sim time starts once the scenario_runner listens and a driver publishes -->
-    <arg name="wait_for_odom_subscribers" value="1"/>
+    <!-- sim time starts once the behaviors (and any other observer) listen and a driver publishes -->
+    <arg name="wait_for_odom_subscribers" value="$(arg wait_for_odom_subscribers)"/>
     <arg name="wait_for_command_publishers" value="1"/>
     <arg name="max_command_lag" value="$(arg max_command_lag)"/>
   </include>

@@ -67,7 +67,10 @@ class RvizUnderXvfb:
         """RGB float array of the whole screen, also saved as tmp/name."""
         path = os.path.join(self.tmp, name)
         subprocess.run(['import', '-display', ':%d' % self.display, '-window', 'root', path], check=True, timeout=20)
-        img = mpimg.imread(path)[:, :, :3]
+        img = mpimg.imread(path)
+        if img.ndim == 2:  # ImageMagick writes an all-grey screen as a greyscale PNG
+            img = np.stack([img] * 3, axis=-1)
+        img = img[:, :, :3]
         assert img.shape[:2] == (self.height, self.width), img.shape
         return img
 
