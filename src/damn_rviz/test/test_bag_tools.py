@@ -90,8 +90,11 @@ class TestBagTools(unittest.TestCase):
         rc, out, s = replay(self.bag, '--mode', 'priority', '--space', 'turn', '--csv', path)
         self.assertEqual(rc, 0, out)
         with open(path) as f:
-            cmds = [float(r['replayed_command']) for r in csv.DictReader(f) if r['replayed_valid'] == '1']
-        self.assertTrue(cmds)
+            # Cycles in which both behaviors were fresh (the recorded damn command near 0.033;
+            # the bag's first cycles may have behavior_2's votes alone, command 0).
+            cmds = [float(r['replayed_command']) for r in csv.DictReader(f)
+                    if r['replayed_valid'] == '1' and float(r['recorded_command']) > 0.02]
+        self.assertGreater(len(cmds), 20)
         for c in cmds:  # only the highest-weight behavior: behavior_1's 0.04
             self.assertAlmostEqual(c, 0.04, places=6)
         rc, out, _ = replay(self.bag, '--mode', 'bogus')
