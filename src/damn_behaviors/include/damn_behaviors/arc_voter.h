@@ -14,6 +14,9 @@
 
 namespace damn_behaviors {
 
+// Appends `in` (points in the parent frame of `frame`) to `out`, expressed in `frame`.
+void appendToLocal(const Pose2D& frame, const std::vector<Point2>& in, std::vector<Point2>* out);
+
 class ArcVoter {
  public:
   ArcVoter(const ArcEvaluatorParams& arc, const ObstacleVoteParams& votes, const BackUpParams& back_up);
@@ -40,7 +43,6 @@ class ArcVoter {
   ObstacleVoteParams votes_;
   ArcEvaluator forward_eval_, rear_eval_, probe_eval_;
   BackUp back_up_;
-  double max_back_;  // m, back_up.max_distance
   std::vector<Point2> mirrored_, dead_ends_, with_dead_ends_;
   std::vector<double> forward_, rear_, probe_free_, without_dead_ends_;
   std::vector<Point2> probe_points_;

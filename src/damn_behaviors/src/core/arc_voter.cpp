@@ -11,8 +11,16 @@ ArcVoter::ArcVoter(const ArcEvaluatorParams& arc, const ObstacleVoteParams& vote
       forward_eval_(arc),
       rear_eval_(mirroredForBackingUp(arc)),
       probe_eval_(arc),
-      back_up_(back_up, votes),
-      max_back_(back_up.max_distance) {}
+      back_up_(back_up, votes) {}
+
+void appendToLocal(const Pose2D& frame, const std::vector<Point2>& in, std::vector<Point2>* out) {
+  out->reserve(out->size() + in.size());
+  for (const Point2& p : in) {
+    double x, y;
+    toLocal(frame, p.x, p.y, &x, &y);
+    out->push_back({static_cast<float>(x), static_cast<float>(y)});
+  }
+}
 
 void ArcVoter::backUpPreference(const std::vector<Point2>& obstacles, const std::vector<double>& curvatures) {
   // Nine backward arcs across the range; each backs up as far as its rear allows (at most
@@ -23,16 +31,12 @@ void ArcVoter::backUpPreference(const std::vector<Point2>& obstacles, const std:
   for (int j = 0; j < kProbes; ++j) {
     const std::size_t i = (n - 1) * j / (kProbes - 1);
     probe_k[j] = curvatures[i];
-    const double back = std::max(0.0, std::min(rear_[i] - 0.5, max_back_));
+    const double back = std::max(0.0, std::min(rear_[i] - 0.5, back_up_.params().max_distance));
     // Backwards along k: the mirror image of the forward arc; the nose swings towards -k.
     const Pose2D f = arcPose(probe_k[j], back);
     const Pose2D end{-f.x, f.y, -f.yaw};
-    probe_points_.resize(obstacles.size());
-    for (std::size_t q = 0; q < obstacles.size(); ++q) {
-      double x, y;
-      toLocal(end, obstacles[q].x, obstacles[q].y, &x, &y);
-      probe_points_[q] = {static_cast<float>(x), static_cast<float>(y)};
-    }
+    probe_points_.clear();
+    appendToLocal(end, obstacles, &probe_points_);
     probe_eval_.setObstacles(probe_points_);
     probe_eval_.freeDistances(probe_k, &probe_free_);
     score[j] = *std::max_element(probe_free_.begin(), probe_free_.end());
@@ -57,11 +61,7 @@ void ArcVoter::vote(const std::vector<Point2>& points, double t, const Pose2D& p
   if (!dead_ends_.empty()) {
     forward_eval_.freeDistances(curvatures, &without_dead_ends_);
     with_dead_ends_ = points;
-    for (const Point2& p : dead_ends_) {
-      double x, y;
-      toLocal(pose, p.x, p.y, &x, &y);
-      with_dead_ends_.push_back({static_cast<float>(x), static_cast<float>(y)});
-    }
+    appendToLocal(pose, dead_ends_, &with_dead_ends_);
     obstacles = &with_dead_ends_;
     forward_eval_.setObstacles(*obstacles);
   }

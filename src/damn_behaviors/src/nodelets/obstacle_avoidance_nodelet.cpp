@@ -86,12 +86,8 @@ class ObstacleAvoidanceNodelet : public Behavior {
     const Pose2D& pose = vehicle_.pose();
     memory_->prune(now.toSec(), pose.x, pose.y);
     memory_->points(&odom_points_);
-    base_points_.resize(odom_points_.size());
-    for (std::size_t i = 0; i < odom_points_.size(); ++i) {
-      double x, y;
-      toLocal(pose, odom_points_[i].x, odom_points_[i].y, &x, &y);
-      base_points_[i] = {static_cast<float>(x), static_cast<float>(y)};
-    }
+    base_points_.clear();
+    appendToLocal(pose, odom_points_, &base_points_);
     const auto t0 = std::chrono::steady_clock::now();
     voter_->vote(base_points_, now.toSec(), pose, vehicle_.speed(), vehicle_.curvature(), vehicle_.measuredCurvature(),
                  turn_->values,
