@@ -1,7 +1,9 @@
 // D* Lite vs from-scratch A* on the identical update sequence (issue 5's benchmark):
 // a 1000 x 1000 grid of 0.2 m cells, a robot driving from (25, 100) m to (175, 100) m
 // through an unknown random obstacle field, sensing every cell within 20 m after each
-// 1 m of travel and replanning after each sensor update with both planners.
+// --step m of travel and replanning after each sensor update with both planners. The
+// default step, 0.3 m, is one scan of damn_sim's lidar (10 Hz) at the demo's cruise speed
+// (goal_seeking cruise_speed 3 m/s); 1.0 m is a sparser sensor (or a faster vehicle).
 // Prints a markdown table. Usage: bench_replan [--seed N] [--density F] [--step M]
 #include <algorithm>
 #include <chrono>
@@ -35,7 +37,7 @@ double percentile(std::vector<double> v, double p) {
 
 int main(int argc, char** argv) {
   unsigned seed = 1;
-  double density = 0.10, step_m = 1.0;
+  double density = 0.10, step_m = 0.3;
   for (int i = 1; i + 1 < argc; i += 2) {
     if (!std::strcmp(argv[i], "--seed")) seed = static_cast<unsigned>(std::atoi(argv[i + 1]));
     else if (!std::strcmp(argv[i], "--density")) density = std::atof(argv[i + 1]);
@@ -44,6 +46,10 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "usage: %s [--seed N] [--density F] [--step M]\n", argv[0]);
       return 2;
     }
+  }
+  if (!(step_m > 0)) {
+    std::fprintf(stderr, "--step must be > 0 m\n");
+    return 2;
   }
   const int n = 1000;
   const double res = 0.2, sense = 20.0, inflate = 1.0, band = 1.0;
@@ -84,7 +90,6 @@ int main(int argc, char** argv) {
   int mismatches = 0, replans = 0;
   std::size_t changed_total = 0;
   const int sense_cells = static_cast<int>(sense / res);
-  const int step_cells = std::max(1, static_cast<int>(std::lround(step_m / res)));
   std::vector<int> changed, path;
   bool arrived = false;
   while (!arrived && replans < 5000) {
@@ -132,9 +137,13 @@ int main(int argc, char** argv) {
     }
     dstar.path(&path);
     if (path.size() <= 1) break;
-    const std::size_t k = std::min(path.size() - 1, static_cast<std::size_t>(step_cells));
-    for (std::size_t i = 1; i <= k; ++i)
-      driven += res * std::hypot(known.cellX(path[i]) - known.cellX(path[i - 1]), known.cellY(path[i]) - known.cellY(path[i - 1]));
+    // Along the path until step_m is driven (whole cells: 0.2 m straight, 0.28 m diagonal).
+    std::size_t k = 0;
+    for (double s = 0.0; k + 1 < path.size() && s < step_m - 1e-9; ++k) {
+      const double ds = res * std::hypot(known.cellX(path[k + 1]) - known.cellX(path[k]), known.cellY(path[k + 1]) - known.cellY(path[k]));
+      s += ds;
+      driven += ds;
+    }
     robot = path[k];
     arrived = robot == goal;
   }

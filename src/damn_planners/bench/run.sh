@@ -7,8 +7,8 @@ here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../../.." && pwd)
 bin="${BENCH_BIN:-$root/devel/lib/damn_planners}"
 echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2- | sed 's/^ //')"
-for step in 1.0 0.4; do
-  for seed in 1 2; do
+for step in 0.3 1.0; do
+  for seed in 1 2 3; do
     echo "--- $bin/bench_replan --seed $seed --step $step"
     "$bin/bench_replan" --seed "$seed" --step "$step"
   done

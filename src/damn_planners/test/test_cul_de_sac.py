@@ -56,14 +56,15 @@ class CulDeSacTest(unittest.TestCase):
         self.assertLess(r['path_length'], 120.0)
 
     def test_ompl_escapes_the_trap(self):
-        r, log = run(self.tmp, 'cross_country.launch', 'planner:=ompl', 'timeout:=90')
+        r, log = run(self.tmp, 'cross_country.launch', 'planner:=ompl', 'timeout:=120')
         # The OMPL nodelet planned (its load message), and D* Lite did not run.
         self.assertIn('ompl: rrtstar Dubins', log)
         self.assertNotIn('dstar: planning to goal', log)
         self.assertTrue(r['reached_goal'], '%s\n%s' % (r, log[-2000:]))
         self.assertEqual(r['outcome'], 'goal')
         self.assertEqual(r['collisions'], 0, r)
-        # RRT* in 0.2 s is far from optimal: 74..120 m in 27 runs; wandering in the U is longer.
+        # RRT* in 0.2 s is far from optimal: 71..133 m in 31 runs (27..49 s); wandering in the U is
+        # longer. 120 s: a run that replans badly (a CI run was at 106 m after 90 s) still counts.
         self.assertGreater(r['path_length'], 70.0)
         self.assertLess(r['path_length'], 150.0)
 

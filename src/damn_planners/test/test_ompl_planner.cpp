@@ -90,7 +90,9 @@ TEST_F(OmplPlannerTest, AroundWallDubins) {
     EXPECT_GT(r.length, 2.0 * std::hypot(15.0, 11.3) - 1.0);  // at least over the top
     EXPECT_LT(r.length, 80.0);
     EXPECT_FALSE(planner.blocked(r.path, 0, {5.0, 10.0, 0.0}));
-    EXPECT_LT(r.plan_ms, 1000.0 * (p.plan_time + p.simplify_time) + 300.0);
+    EXPECT_GT(r.iterations, 0u);  // reported (diagnostics)
+    // Its time budget: RRT*, the RRT fallback when RRT* found no exact solution, simplification.
+    EXPECT_LT(r.plan_ms, 1000.0 * (p.plan_time + p.fallback_time + p.simplify_time) + 300.0);
   }
 }
 

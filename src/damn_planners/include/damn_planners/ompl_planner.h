@@ -21,7 +21,7 @@ struct OmplPlannerParams {
   double turning_radius = 5.0;  // m, the vehicle's minimum turning radius (1 / max curvature)
   bool reeds_shepp = false;     // false: Dubins (forward only); true: Reeds-Shepp (may reverse)
   std::string planner = "rrtstar";  // rrtstar, sst (keep improving until plan_time) | rrt (first solution)
-  double plan_time = 0.5;       // s, the planner's time bound
+  double plan_time = 0.5;       // s, the planner's time bound (wall clock)
   double fallback_time = 0.25;  // s of plain RRT after rrtstar/sst found no exact solution (0 = off)
   double simplify_time = 0.05;  // s spent shortening the solution (0 = off)
   double range = 0.0;           // m, the tree's extension step (0 = OMPL's default)
@@ -42,6 +42,7 @@ struct OmplPlanResult {
   bool solved = false;     // an exact solution (approximate ones are discarded)
   bool fallback = false;   // the RRT fallback ran
   double plan_ms = 0.0;    // wall time of the planning call (solve + simplify + interpolate)
+  unsigned iterations = 0;  // RRT* iterations (0 for the other planners)
   double length = 0.0;     // m along the path
   std::string status;      // OMPL's planner status ("Exact solution", "Timeout", "Invalid start", ...)
   std::vector<PathPose> path;  // path_step apart, start first

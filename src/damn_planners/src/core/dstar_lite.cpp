@@ -118,8 +118,8 @@ void DStarLite::cellsChanged(const std::vector<int>& cells) {
     }
     cells_[ci] = new_c;
     Node& nc = node_[ci];
-    // c's own rhs: dearer edges cannot lower an infinite one.
-    if (c != goal_ && !(dearer && nc.rhs == kInf)) {
+    const bool settle = new_c == kLethal && c != goal_;
+    if (!settle && c != goal_ && !(dearer && nc.rhs == kInf)) {  // c's own rhs: dearer edges cannot lower an infinite one
       const double r = bestRhs(c, x, y);
       ++stats_.updates;
       if (r != nc.rhs) {
@@ -145,6 +145,14 @@ void DStarLite::cellsChanged(const std::vector<int>& cells) {
         updateVertex(ed.u, ux, uy);
         ++stats_.updates;
       }
+    }
+    if (settle) {
+      // Every edge into and out of a lethal cell is infinite, so its g is too and, once the
+      // edges above are updated (with its old g), no neighbour's rhs depends on it: settled
+      // here rather than raised by an expansion in plan(), one per new obstacle cell.
+      nc.g = nc.rhs = kInf;
+      open_.remove(c);
+      ++stats_.updates;
     }
   }
 }

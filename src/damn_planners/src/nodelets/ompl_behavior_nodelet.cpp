@@ -137,22 +137,31 @@ class OmplBehaviorNodelet : public damn_behaviors::Behavior {
     ++plans_;
     plan_ms_ = r.plan_ms;
     plan_ms_max_ = std::max(plan_ms_max_, r.plan_ms);
+    iterations_ = r.iterations;
     status_ = r.status;
     if (r.fallback) ++fallbacks_;
     if (request_.goal != static_cast<int>(goals_.tracker().index()) || request_.generation != goals_.generation())
       return;  // the goal changed meanwhile: replanned now ("new goal")
     planned_at_ = now;
+    if (!r.solved) {
+      ++failures_;
+      NODELET_WARN_THROTTLE(5.0, "ompl: no path to goal %d at (%.1f, %.1f) (%s; replanning because: %s)", request_.goal,
+                            request_.goal_xy.x, request_.goal_xy.y, r.status.c_str(), request_.why);
+      // RRT* misses a path now and then (the time bound): an old path that is still clear is
+      // followed meanwhile rather than dropped, so that the vehicle does not fall back on
+      // the reactive behaviors alone. Replanned next cycle either way ("no path", "path
+      // blocked", "off the path").
+      Pose2D p;
+      if (path_.empty() || !input_.pose(&p) || planner_->blocked(path_, nearest_, p)) {
+        path_.clear();
+        publishPath(now);
+      }
+      return;
+    }
     nearest_ = 0;
     path_ = r.path;
     path_length_ = r.length;
     publishPath(now);
-    if (!r.solved) {
-      ++failures_;
-      path_.clear();  // replanned next cycle ("no path")
-      NODELET_WARN_THROTTLE(5.0, "ompl: no path to goal %d at (%.1f, %.1f) (%s; replanning because: %s)", request_.goal,
-                            request_.goal_xy.x, request_.goal_xy.y, r.status.c_str(), request_.why);
-      return;
-    }
     NODELET_DEBUG("ompl: %s: path of %.1f m in %.0f ms", request_.why, r.length, r.plan_ms);
     reason_ = request_.why;
   }
@@ -179,6 +188,7 @@ class OmplBehaviorNodelet : public damn_behaviors::Behavior {
     stat.add("planning", pending_.valid());
     stat.addf("plan time (ms)", "%.1f", plan_ms_);
     stat.addf("plan time max (ms)", "%.1f", plan_ms_max_);
+    stat.add("RRT* iterations (last plan)", iterations_);
     stat.addf("path length (m)", "%.1f", path_length_);
     stat.add("plans", plans_);
     stat.add("failed plans", failures_);
@@ -206,6 +216,7 @@ class OmplBehaviorNodelet : public damn_behaviors::Behavior {
   std::string status_ = "not planned", reason_;
   double plan_ms_ = 0.0, plan_ms_max_ = 0.0, path_length_ = 0.0, deviation_ = 0.0, curvature_ = 0.0;
   std::uint64_t plans_ = 0, failures_ = 0, fallbacks_ = 0;
+  unsigned iterations_ = 0;
   // The plan in progress (last member: its destructor waits for the thread, which reads
   // snapshot_ through snapshot_planner_).
   std::unique_ptr<ObstacleGrid> snapshot_;
