@@ -42,6 +42,20 @@ void param(const ros::NodeHandle& nh, const std::string& name, T& value)
   nh.param(name, value, value);
 }
 
+// A parameter struct's validate(), its error prefixed with the node's namespace.
+template <typename P>
+void validate(const ros::NodeHandle& pnh, const P& params)
+{
+  try
+  {
+    params.validate();
+  }
+  catch (const std::invalid_argument& e)
+  {
+    throw std::invalid_argument(pnh.resolveName("") + "/" + e.what());
+  }
+}
+
 // The one place where every parameter is read and validated; throws std::invalid_argument
 // naming the parameter.
 void loadParams(const ros::NodeHandle& pnh, NodeParams& node, VehicleParams& vehicle, LidarParams& lidar,
@@ -116,14 +130,7 @@ void loadParams(const ros::NodeHandle& pnh, NodeParams& node, VehicleParams& veh
   param(v, "speed_kp", vehicle.speed_kp);
   param(v, "speed_ki", vehicle.speed_ki);
   param(v, "command_timeout", vehicle.command_timeout);
-  try
-  {
-    vehicle.validate();
-  }
-  catch (const std::invalid_argument& e)
-  {
-    throw std::invalid_argument(pnh.resolveName("") + "/" + e.what());
-  }
+  validate(pnh, vehicle);
 
   const ros::NodeHandle l(pnh, "lidar");
   param(l, "enabled", lidar.enabled);
@@ -140,14 +147,7 @@ void loadParams(const ros::NodeHandle& pnh, NodeParams& node, VehicleParams& veh
   param(l, "z", lidar.z);
   param(l, "yaw", lidar.yaw);
   param(l, "threads", lidar.threads);
-  try
-  {
-    lidar.validate();
-  }
-  catch (const std::invalid_argument& e)
-  {
-    throw std::invalid_argument(pnh.resolveName("") + "/" + e.what());
-  }
+  validate(pnh, lidar);
 
   const ros::NodeHandle c(pnh, "camera");
   param(c, "enabled", camera.enabled);
@@ -166,14 +166,7 @@ void loadParams(const ros::NodeHandle& pnh, NodeParams& node, VehicleParams& veh
   param(c, "pan_joint", camera.pan_joint);
   param(c, "tilt_joint", camera.tilt_joint);
   param(c, "max_joint_age", camera.max_joint_age);
-  try
-  {
-    camera.validate();
-  }
-  catch (const std::invalid_argument& e)
-  {
-    throw std::invalid_argument(pnh.resolveName("") + "/" + e.what());
-  }
+  validate(pnh, camera);
 }
 
 class SimNode
