@@ -180,13 +180,13 @@ visualization_msgs::MarkerArray toMarkers(const World& w, const std::string& fra
     m.scale.y = box ? o.size_y : 2 * o.radius;
     m.scale.z = o.height;
     m.color = color(0.8f, 0.3f, 0.2f, 1.0f);
-    m.text = o.name;
     arr.markers.push_back(m);
   }
   for (const auto& r : w.roads)
   {
     auto m = make("roads", visualization_msgs::Marker::LINE_STRIP);
     m.scale.x = r.width;
+    m.scale.y = m.scale.z = 0.0;  // unused by line strips (rviz warns otherwise)
     m.color = color(0.4f, 0.4f, 0.4f, 0.6f);
     for (const auto& p : r.centerline)
       m.points.push_back(point(p.x, p.y, w.groundHeight(p.x, p.y) + 0.02));
@@ -196,11 +196,11 @@ visualization_msgs::MarkerArray toMarkers(const World& w, const std::string& fra
   {
     auto m = make("regions", visualization_msgs::Marker::LINE_STRIP);
     m.scale.x = 0.3;
+    m.scale.y = m.scale.z = 0.0;
     m.color = color(0.2f, 0.4f, 1.0f, 0.8f);
     for (const auto& p : r.polygon)
       m.points.push_back(point(p.x, p.y, 0.05));
     m.points.push_back(m.points.front());
-    m.text = r.mode;
     arr.markers.push_back(m);
   }
   {
