@@ -1,7 +1,6 @@
 #!/usr/bin/env python3
 """rostest: LookAtGoal and AvoidLookingAtObstacles with the real FieldOfRegardArbiter nodelet."""
 import math
-import struct
 import threading
 import time
 import unittest
@@ -12,37 +11,12 @@ import tf2_ros
 from damn_msgs.msg import Command, FieldOfRegardState, GroundVotes
 from geometry_msgs.msg import PoseStamped, TransformStamped
 from nav_msgs.msg import Odometry, Path
-from sensor_msgs.msg import PointCloud2, PointField
+from sensor_msgs.msg import PointCloud2
+
+from standing_vehicle import cloud, inside, publish_standing
 
 # A wall ahead and to the left, inside the corridor of the straight commanded arc.
 WALL = [(6.0, 0.2 + 0.1 * i) for i in range(13)]  # x = 6 m, y 0.2 .. 1.4 m
-
-
-def inside(poly, x, y):
-    """Even-odd point in polygon (independent of the C++ one)."""
-    c = False
-    n = len(poly)
-    for i in range(n):
-        a, b = poly[i], poly[i - 1]
-        if (a.y > y) != (b.y > y) and x < (b.x - a.x) * (y - a.y) / (b.y - a.y) + a.x:
-            c = not c
-    return c
-
-
-def cloud(points, stamp):
-    msg = PointCloud2()
-    msg.header.stamp = stamp
-    msg.header.frame_id = 'base_link'
-    msg.height = 1
-    msg.fields = [PointField('x', 0, PointField.FLOAT32, 1), PointField('y', 4, PointField.FLOAT32, 1),
-                  PointField('z', 8, PointField.FLOAT32, 1)]
-    msg.point_step = 12
-    data = b''.join(struct.pack('<fff', x, y, z) for x, y, z in points)
-    msg.width = len(points)
-    msg.row_step = 12 * len(points)
-    msg.data = data
-    msg.is_dense = True
-    return msg
 
 
 class TestFieldOfRegardBehaviors(unittest.TestCase):
@@ -94,18 +68,7 @@ class TestFieldOfRegardBehaviors(unittest.TestCase):
         i = 0
         while not rospy.is_shutdown():
             now = rospy.Time.now()
-            t = TransformStamped()
-            t.header.stamp = now
-            t.header.frame_id = 'odom'
-            t.child_frame_id = 'base_link'
-            t.transform.rotation.w = 1.0
-            cls.tf.sendTransform(t)
-            o = Odometry()
-            o.header.stamp = now
-            o.header.frame_id = 'odom'
-            o.child_frame_id = 'base_link'
-            o.pose.pose.orientation.w = 1.0
-            cls.odom.publish(o)
+            publish_standing(cls.tf, cls.odom, now)
             c = Command()
             c.header.stamp = now
             c.curvature = 0.0
@@ -113,7 +76,7 @@ class TestFieldOfRegardBehaviors(unittest.TestCase):
             cls.command.publish(c)
             if i % 10 == 5:
                 pts = [(x, y, z) for x, y in WALL for z in (0.5, 1.0)] if cls.wall_on else [(30.0, 30.0, 5.0)]
-                cls.points.publish(cloud(pts, now - rospy.Duration(0.05)))
+                cls.points.publish(cloud([pts], now - rospy.Duration(0.05), dense=True))
             i += 1
             time.sleep(0.05)
 

@@ -3,7 +3,6 @@
 nodelets: their messages for known inputs, and bad inputs counted in diagnostics without
 stopping them. The vehicle stands at the odom origin facing +x."""
 import math
-import struct
 import threading
 import time
 import unittest
@@ -13,38 +12,13 @@ import rostest
 import tf2_ros
 from damn_msgs.msg import ArbiterState, GroundVotes
 from diagnostic_msgs.msg import DiagnosticArray
-from geometry_msgs.msg import TransformStamped
 from nav_msgs.msg import OccupancyGrid, Odometry
-from sensor_msgs.msg import PointCloud2, PointField
+from sensor_msgs.msg import PointCloud2
+
+from standing_vehicle import cloud, inside, publish_standing
 
 # The ground seen: x 6 .. 10 m, y -1 .. 1 m, an organized 17 x 9 "image" (rows along x).
 GROUND = [[(6.0 + 0.5 * r, -1.0 + 0.25 * c, 0.0) for c in range(9)] for r in range(9)]
-
-
-def inside(poly, x, y):
-    c = False
-    for i in range(len(poly)):
-        a, b = poly[i], poly[i - 1]
-        if (a.y > y) != (b.y > y) and x < (b.x - a.x) * (y - a.y) / (b.y - a.y) + a.x:
-            c = not c
-    return c
-
-
-def cloud(rows, stamp, short=False):
-    msg = PointCloud2()
-    msg.header.stamp = stamp
-    msg.header.frame_id = 'base_link'
-    msg.height = len(rows)
-    msg.width = len(rows[0])
-    msg.fields = [PointField('x', 0, PointField.FLOAT32, 1), PointField('y', 4, PointField.FLOAT32, 1),
-                  PointField('z', 8, PointField.FLOAT32, 1)]
-    msg.point_step = 12
-    msg.row_step = 12 * msg.width
-    msg.data = b''.join(struct.pack('<fff', *p) for row in rows for p in row)
-    if short:
-        msg.data = msg.data[:len(msg.data) // 2]
-    msg.is_dense = False
-    return msg
 
 
 def patch_value(v, x, y):
@@ -105,18 +79,7 @@ class TestFrontierArcBehaviors(unittest.TestCase):
         i = 0
         while not rospy.is_shutdown():
             now = rospy.Time.now()
-            t = TransformStamped()
-            t.header.stamp = now
-            t.header.frame_id = 'odom'
-            t.child_frame_id = 'base_link'
-            t.transform.rotation.w = 1.0
-            cls.tf.sendTransform(t)
-            o = Odometry()
-            o.header.stamp = now
-            o.header.frame_id = 'odom'
-            o.child_frame_id = 'base_link'
-            o.pose.pose.orientation.w = 1.0
-            cls.odom.publish(o)
+            publish_standing(cls.tf, cls.odom, now)
             with cls.lock:
                 k, valid = cls.arc['k'], cls.arc['valid']
             s = ArbiterState()
