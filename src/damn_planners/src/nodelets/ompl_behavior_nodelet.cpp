@@ -99,7 +99,7 @@ class OmplBehaviorNodelet : public damn_behaviors::Behavior {
       turn_->enabled = false;  // arrived or no goal: no opinion
       return goals_.tracker().count() > 0;
     }
-    if (pending_.valid() && pending_.wait_for(std::chrono::seconds(0)) == std::future_status::ready) takePlan(now);
+    if (pending_.valid() && pending_.wait_for(std::chrono::seconds(0)) == std::future_status::ready) takePlan(now, p);
     if (!pending_.valid())
       if (const char* why = replanReason(p, now)) startPlan(p, why);
     const FollowResult f = followPath(path_, p, p_.follow, nearest_);
@@ -132,7 +132,7 @@ class OmplBehaviorNodelet : public damn_behaviors::Behavior {
     pending_ = std::async(std::launch::async, [planner, p, goal] { return planner->plan(p, goal.x, goal.y); });
   }
 
-  void takePlan(const ros::Time& now) {
+  void takePlan(const ros::Time& now, const Pose2D& p) {
     const OmplPlanResult r = pending_.get();
     ++plans_;
     plan_ms_ = r.plan_ms;
@@ -149,10 +149,9 @@ class OmplBehaviorNodelet : public damn_behaviors::Behavior {
                             request_.goal_xy.x, request_.goal_xy.y, r.status.c_str(), request_.why);
       // RRT* misses a path now and then (the time bound): an old path that is still clear is
       // followed meanwhile rather than dropped, so that the vehicle does not fall back on
-      // the reactive behaviors alone. Replanned next cycle either way ("no path", "path
-      // blocked", "off the path").
-      Pose2D p;
-      if (path_.empty() || !input_.pose(&p) || planner_->blocked(path_, nearest_, p)) {
+      // the reactive behaviors alone; replanReason() replans once it is blocked or strayed
+      // from, or at once when none is left.
+      if (path_.empty() || planner_->blocked(path_, nearest_, p)) {
         path_.clear();
         publishPath(now);
       }
