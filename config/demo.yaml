@@ -38,6 +38,7 @@ obstacle_avoidance:
   margin: 0.3            # m clearance around the footprint
   decel: 2.0             # m/s^2 assumed for the stopping distance
   memory: {max_age: 30.0, radius: 40.0}
+  geofence: true         # the world's extent counts as obstacles (backing up sees it)
 limit_turn:
   rate: 10.0
   max_lateral_accel: 2.0

@@ -40,6 +40,7 @@ obstacle_avoidance:
   margin: 0.3
   decel: 2.0
   memory: {max_age: 60.0, radius: 40.0}
+  geofence: true         # the world's extent counts as obstacles (backing up sees it)
 limit_turn:
   rate: 10.0
   max_lateral_accel: 2.0

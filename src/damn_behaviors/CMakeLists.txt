@@ -49,6 +49,7 @@ add_library(damn_behaviors_nodelets
   src/nodelets/field_of_regard_behaviors.cpp
   src/nodelets/arc_params_ros.cpp
   src/nodelets/geofence_nodelet.cpp
+  src/nodelets/fence_input.cpp
   src/nodelets/point_list_param.cpp
 )
 target_include_directories(damn_behaviors_nodelets PUBLIC include ${catkin_INCLUDE_DIRS} ${PCL_INCLUDE_DIRS})

@@ -1,7 +1,10 @@
 // damn_behaviors/ObstacleAvoidance (paper, sec. 2.2, Figure 4): obstacle points from one or
 // more PointCloud2 topics (~clouds, any frame, via tf2, cloud_obstacles.h), ground removed, remembered in the odom frame as the vehicle
 // moves; each cycle every candidate arc is evaluated for free distance and voted on, and
-// the vehicle backs out of dead ends (core: obstacle_memory.h, arc_voter.h).
+// the vehicle backs out of dead ends (core: obstacle_memory.h, arc_voter.h). With
+// ~geofence: true the operating area's boundary (fence_input.h) counts as obstacles too:
+// backing up must see the fence and the obstacles together, or it ends where the one it
+// does not see blocks every arc.
 #include <pluginlib/class_list_macros.hpp>
 #include <sensor_msgs/PointCloud2.h>
 
@@ -14,6 +17,7 @@
 #include "damn_behaviors/arc_voter.h"
 #include "damn_behaviors/behavior.h"
 #include "damn_behaviors/cloud_obstacles.h"
+#include "damn_behaviors/fence_input.h"
 #include "damn_behaviors/obstacle_memory.h"
 #include "damn_behaviors/vehicle_state.h"
 
@@ -29,6 +33,9 @@ class ObstacleAvoidanceNodelet : public Behavior {
     readParam(pnh, "memory/radius", &memory_params_.radius);
     cloud_.configure(pnh, "odom_frame", "odom");  // ~ground, ~voxel, ~max_range, ... (cloud_obstacles.h)
     readCloudTopics(pnh);
+    readParam(pnh, "geofence", &use_fence_);
+    if (use_fence_)
+      fence_.configure(nh, pnh, &mutex(), [this](const std::string& s, const std::string& r) { reportBadInput(s, r); });
     if (!(memory_params_.resolution > 0)) failParam("memory/resolution", "must be > 0 m");
     if (memory_params_.max_age < 0) failParam("memory/max_age", "must be >= 0 s");
 
@@ -88,6 +95,15 @@ class ObstacleAvoidanceNodelet : public Behavior {
     memory_->points(&odom_points_);
     base_points_.clear();
     appendToLocal(pose, odom_points_, &base_points_);
+    if (use_fence_ && !fence_.empty()) {
+      Pose2D map_pose;
+      std::string error;
+      if (fence_.lookupPose(cloud_.tf(), cloud_.baseFrame(), &map_pose, &error))
+        fence_.local(map_pose, arc_.horizon + arc_.front + 5.0, &base_points_);
+      else
+        NODELET_WARN_THROTTLE(5.0, "obstacle_avoidance: geofence left out, no %s -> %s transform: %s", fence_.mapFrame().c_str(),
+                              cloud_.baseFrame().c_str(), error.c_str());
+    }
     const auto t0 = std::chrono::steady_clock::now();
     voter_->vote(base_points_, now.toSec(), pose, vehicle_.speed(), vehicle_.curvature(), vehicle_.measuredCurvature(),
                  turn_->values,
@@ -98,6 +114,7 @@ class ObstacleAvoidanceNodelet : public Behavior {
 
   void diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat) override {
     stat.add("remembered obstacle cells", memory_->size());
+    if (use_fence_) stat.add("geofence points", fence_.size());
     stat.add("obstacle points in last cloud", last_obstacles_);
     stat.addf("arc evaluation (ms)", "%.2f", eval_ms_);
     stat.addf("safe speed on current arc (m/s)", "%.2f", voter_->safeSpeed());
@@ -121,6 +138,8 @@ class ObstacleAvoidanceNodelet : public Behavior {
   std::unique_ptr<ArcVoter> voter_;
   std::unique_ptr<ObstacleMemory> memory_;
   VehicleState vehicle_;
+  bool use_fence_ = false;  // ~geofence: the boundary counts as obstacles
+  FenceInput fence_;        // ~polygon, ~spacing, ~map_frame, `geofence` (fence_input.h)
   ros::Time last_cloud_;
   std::size_t last_obstacles_ = 0;
   std::vector<Point2> odom_points_, base_points_;

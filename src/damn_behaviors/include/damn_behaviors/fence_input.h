@@ -1,0 +1,50 @@
+#pragma once
+// FenceInput: the operating area's boundary, a polygon in the map frame that no sensor sees
+// (from ~polygon, [[x, y], ...], or the latched geometry_msgs/PolygonStamped `geofence`;
+// damn_sim's world_goals publishes the world's extent), sampled every ~spacing m. Geofence
+// votes on it alone; ObstacleAvoidance (~geofence: true) adds it to its obstacles, so that
+// its backing up out of dead ends sees every wall at once (back_up.h).
+// Private parameters: ~polygon (none), ~spacing (m, 0.2), ~map_frame (map).
+#include <geometry_msgs/PolygonStamped.h>
+#include <ros/ros.h>
+#include <tf2_ros/buffer.h>
+
+#include <functional>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "damn_behaviors/arc.h"
+#include "damn_behaviors/clearance_grid.h"
+
+namespace damn_behaviors {
+
+class FenceInput {
+ public:
+  using Reporter = std::function<void(const std::string& source, const std::string& reason)>;
+
+  // Reads ~polygon, ~spacing, ~map_frame (a bad one stops the nodelet, damn_arbiter::failParam)
+  // and subscribes to `geofence` on nh. `report` is called with `mutex` held for a bad polygon.
+  void configure(ros::NodeHandle& nh, const ros::NodeHandle& pnh, std::mutex* mutex, Reporter report);
+  bool empty() const { return boundary_.empty(); }
+  std::size_t size() const { return boundary_.size(); }
+  const std::string& mapFrame() const { return map_frame_; }
+  // The boundary points within `reach` m of `pose` (the vehicle in the map frame), in the
+  // vehicle's frame, appended to *out.
+  void local(const Pose2D& pose, double reach, std::vector<Point2>* out) const;
+  // The vehicle's pose in the map frame from tf (latest); false and *error set if unknown.
+  bool lookupPose(const tf2_ros::Buffer& tf, const std::string& base_frame, Pose2D* pose, std::string* error) const;
+
+ private:
+  void setBoundary(const std::vector<Point2>& polygon);
+  void onPolygon(const geometry_msgs::PolygonStamped::ConstPtr& msg);
+
+  double spacing_ = 0.2;  // m between boundary points
+  std::string map_frame_ = "map";
+  std::vector<Point2> boundary_;  // map frame
+  std::mutex* mutex_ = nullptr;
+  Reporter report_;
+  ros::Subscriber sub_;
+};
+
+}  // namespace damn_behaviors
