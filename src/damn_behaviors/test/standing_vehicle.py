@@ -1,7 +1,9 @@
-"""What the field-of-regard behavior rostests share: a vehicle standing at the odom origin
-facing +x (tf odom -> base_link and odometry), point clouds in base_link, and an even-odd
-point-in-polygon test independent of the C++ one. Imported by the test scripts beside it."""
+"""What the behavior rostests with a standing vehicle share: a vehicle at the odom origin
+facing +x (tf odom -> base_link and odometry, map = odom), point clouds in base_link, waiting
+for a condition, and an even-odd point-in-polygon test independent of the C++ one. Imported
+by the test scripts beside it."""
 import struct
+import time
 
 from geometry_msgs.msg import TransformStamped
 from nav_msgs.msg import Odometry
@@ -50,3 +52,24 @@ def publish_standing(tf_broadcaster, odom_pub, stamp):
     o.child_frame_id = 'base_link'
     o.pose.pose.orientation.w = 1.0
     odom_pub.publish(o)
+
+
+def map_is_odom(static_broadcaster):
+    """A static identity tf map -> odom."""
+    t = TransformStamped()
+    t.header.frame_id = 'map'
+    t.child_frame_id = 'odom'
+    t.transform.rotation.w = 1.0
+    static_broadcaster.sendTransform(t)
+
+
+def wait_for(lock, pred, timeout=15.0):
+    """pred() (called with lock held) every 50 ms until it is truthy: its value, or None after timeout s."""
+    deadline = time.time() + timeout
+    while time.time() < deadline:
+        with lock:
+            r = pred()
+        if r:
+            return r
+        time.sleep(0.05)
+    return None

@@ -9,11 +9,11 @@ import rospy
 import rostest
 import tf2_ros
 from damn_msgs.msg import Command, FieldOfRegardState, GroundVotes
-from geometry_msgs.msg import PoseStamped, TransformStamped
+from geometry_msgs.msg import PoseStamped
 from nav_msgs.msg import Odometry, Path
 from sensor_msgs.msg import PointCloud2
 
-from standing_vehicle import cloud, inside, publish_standing
+from standing_vehicle import cloud, inside, map_is_odom, publish_standing
 
 # A wall ahead and to the left, inside the corridor of the straight commanded arc.
 WALL = [(6.0, 0.2 + 0.1 * i) for i in range(13)]  # x = 6 m, y 0.2 .. 1.4 m
@@ -29,12 +29,7 @@ class TestFieldOfRegardBehaviors(unittest.TestCase):
         cls.wall_on = False
         cls.tf = tf2_ros.TransformBroadcaster()
         cls.static = tf2_ros.StaticTransformBroadcaster()
-        t = TransformStamped()
-        t.header.stamp = rospy.Time.now()
-        t.header.frame_id = 'map'
-        t.child_frame_id = 'odom'
-        t.transform.rotation.w = 1.0
-        cls.static.sendTransform(t)
+        map_is_odom(cls.static)
         cls.odom = rospy.Publisher('odom', Odometry, queue_size=5)
         cls.command = rospy.Publisher('damn/command', Command, queue_size=5)
         cls.points = rospy.Publisher('points', PointCloud2, queue_size=2)

@@ -15,7 +15,7 @@ from diagnostic_msgs.msg import DiagnosticArray
 from nav_msgs.msg import OccupancyGrid, Odometry
 from sensor_msgs.msg import PointCloud2
 
-from standing_vehicle import cloud, inside, publish_standing
+from standing_vehicle import cloud, inside, publish_standing, wait_for
 
 # The ground seen: x 6 .. 10 m, y -1 .. 1 m, an organized 17 x 9 "image" (rows along x).
 GROUND = [[(6.0 + 0.5 * r, -1.0 + 0.25 * c, 0.0) for c in range(9)] for r in range(9)]
@@ -94,14 +94,7 @@ class TestFrontierArcBehaviors(unittest.TestCase):
             time.sleep(0.05)
 
     def wait_for(self, pred, timeout=15.0):
-        deadline = time.time() + timeout
-        while time.time() < deadline:
-            with self.lock:
-                r = pred()
-            if r:
-                return r
-            time.sleep(0.05)
-        return None
+        return wait_for(self.lock, pred, timeout)
 
     def test_1_look_along_arc_votes_the_strip_of_the_chosen_arc(self):
         v = self.wait_for(lambda: self.votes.get('look_along_arc'))

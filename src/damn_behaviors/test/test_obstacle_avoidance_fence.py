@@ -11,15 +11,16 @@ import rostest
 import tf2_ros
 from damn_msgs.msg import VoteArray
 from diagnostic_msgs.msg import DiagnosticArray
-from geometry_msgs.msg import Point32, PolygonStamped, TransformStamped
+from geometry_msgs.msg import Point32, PolygonStamped
 from nav_msgs.msg import Odometry
 from sensor_msgs.msg import PointCloud2
 
-from standing_vehicle import cloud, publish_standing
+from standing_vehicle import cloud, map_is_odom, publish_standing, wait_for
 
 # Flat ground only (removed as ground): the clouds show no obstacle.
 GROUND = [[(2.0 + 2.0 * r, -4.0 + 2.0 * c, 0.0) for c in range(5)] for r in range(5)]
 AREA = [(-20.0, -20.0), (8.0, -20.0), (8.0, 20.0), (-20.0, 20.0)]  # map frame
+OPEN_AREA = [(-20.0, -40.0), (40.0, -40.0), (40.0, 40.0), (-20.0, 40.0)]  # nothing within the horizon ahead
 
 
 def fence(points, frame='map'):
@@ -37,6 +38,8 @@ class TestObstacleAvoidanceFence(unittest.TestCase):
         cls.votes = None
         cls.diag = {}
         cls.tf = tf2_ros.TransformBroadcaster()
+        cls.static = tf2_ros.StaticTransformBroadcaster()
+        map_is_odom(cls.static)
         cls.odom = rospy.Publisher('odom', Odometry, queue_size=5)
         cls.points = rospy.Publisher('points', PointCloud2, queue_size=2)
         cls.fence = rospy.Publisher('geofence', PolygonStamped, queue_size=2, latch=True)
@@ -66,26 +69,13 @@ class TestObstacleAvoidanceFence(unittest.TestCase):
         while not rospy.is_shutdown():
             now = rospy.Time.now()
             publish_standing(cls.tf, cls.odom, now)
-            t = TransformStamped()  # map = odom
-            t.header.stamp = now
-            t.header.frame_id = 'map'
-            t.child_frame_id = 'odom'
-            t.transform.rotation.w = 1.0
-            cls.tf.sendTransform(t)
             if i % 2 == 0:
                 cls.points.publish(cloud(GROUND, now - rospy.Duration(0.02)))
             i += 1
             time.sleep(0.05)
 
     def wait_for(self, pred, timeout=15.0):
-        deadline = time.time() + timeout
-        while time.time() < deadline:
-            with self.lock:
-                r = pred()
-            if r:
-                return r
-            time.sleep(0.05)
-        return None
+        return wait_for(self.lock, pred, timeout)
 
     def oa_diag(self):
         """The behavior's diagnostic values (the status name carries the manager's prefix)."""
@@ -113,16 +103,14 @@ class TestObstacleAvoidanceFence(unittest.TestCase):
         self.assertIsNotNone(n, 'no geofence points in diagnostics: %s' % self.oa_diag())
         self.assertEqual(self.oa_diag().get('backing up'), 'False')
 
-        # A bad polygon (NaN, wrong frame) is counted and ignored: the fence stays.
-        self.fence.publish(fence([(float('nan'), 0.0), (1.0, 0.0), (0.0, 1.0)]))
-        time.sleep(0.2)
-        self.fence.publish(fence(AREA, frame='odom'))
-
-        def counted():
-            values = self.oa_diag()
-            keys = [k for k in values if k.startswith('bad input') and 'geofence' in k]
-            return keys if len(keys) >= 2 or any(int(values[k]) >= 2 for k in keys) else None
-        self.assertIsNotNone(self.wait_for(counted, timeout=10.0), 'bad polygons not counted: %s' % self.diag)
+        # Bad polygons (NaN, wrong frame) are counted and ignored: the fence stays (taking the
+        # second would clear the straight arc).
+        for bad, reason in ((fence([(float('nan'), 0.0), (1.0, 0.0), (0.0, 1.0)]), 'NaN'),
+                            (fence(OPEN_AREA, frame='odom'), "frame 'odom'")):
+            self.fence.publish(bad)
+            counted = self.wait_for(lambda: [k for k in self.oa_diag() if k.startswith('bad input geofence') and reason in k],
+                                    timeout=10.0)
+            self.assertIsNotNone(counted, 'bad polygon (%s) not counted: %s' % (reason, self.oa_diag()))
         with self.lock:
             type(self).votes = None  # the class attribute the callback writes
         v = self.wait_for(lambda: self.votes)
