@@ -42,13 +42,13 @@ void DStarLite::setTargets(const std::vector<int>& cells) {
 }
 
 // Lazily, as in the paper: k_m grows when costs change or a plan starts.
-void DStarLite::shiftKeys() {
+inline void DStarLite::shiftKeys() {
   if (start_ == last_) return;
   km_ += grid_.heuristic(last_, start_);
   last_ = start_;
 }
 
-double DStarLite::bestRhs(int s, int x, int y) const {
+inline double DStarLite::bestRhs(int s, int x, int y) const {
   double best = kInf;
   grid_.forEachEdge(cells_.data(), s, x, y, [&](int, int n, double c) {
     const double v = c + node_[static_cast<std::size_t>(n)].g;
@@ -69,12 +69,8 @@ void DStarLite::cellsChanged(const std::vector<int>& cells) {
     return;
   }
   shiftKeys();
-  struct Edge {
-    int u, v, dir;  // u -> v in direction dir; u's rhs may depend on it
-    double old_cost;
-  };
-  Edge edges[16];
   const int h = grid_.height(), n_cells = grid_.size();
+  int deps[16];  // tails whose rhs came through an edge that gets dearer
   for (const int c : cells) {
     if (c < 0 || c >= n_cells) continue;
     const std::size_t ci = static_cast<std::size_t>(c);
@@ -84,40 +80,63 @@ void DStarLite::cellsChanged(const std::vector<int>& cells) {
       cells_[ci] = new_c;
       continue;
     }
-    const int x = c % w_, y = c / w_;
-    const bool dearer = grid_.multiplier(new_c) > grid_.multiplier(old_c);
-    // The edges into c (their tails are c's neighbours; c's own edges: its rhs is recomputed),
-    // and if c's lethality changes, the diagonals between its orthogonal neighbours that
-    // cut c's corner; only those whose head has a finite g (the others gave and give their
-    // tail nothing), with their old costs.
-    int n_edges = 0;
-    if (node_[ci].g < kInf) {
-      for (int d = 0; d < 8; ++d) {
-        const int nx = x + CostGrid::kDx[static_cast<std::size_t>(d)], ny = y + CostGrid::kDy[static_cast<std::size_t>(d)];
-        if (nx < 0 || ny < 0 || nx >= w_ || ny >= h) continue;
-        const int n = c + grid_.offset(d);
-        if (n == goal_) continue;
-        const int dir = (d + 4) & 7;
-        edges[n_edges++] = {n, c, dir, grid_.edgeCost(cells_.data(), n, dir, c)};
-      }
-    }
-    if ((old_c == kLethal) != (new_c == kLethal)) {
-      for (int k = 0; k < 8; k += 2) {  // the orthogonal neighbours k and k + 2 (E-N, N-W, W-S, S-E)
-        const int k2 = (k + 2) & 7;
-        const int ax = x + CostGrid::kDx[static_cast<std::size_t>(k)], ay = y + CostGrid::kDy[static_cast<std::size_t>(k)];
-        const int bx = x + CostGrid::kDx[static_cast<std::size_t>(k2)], by = y + CostGrid::kDy[static_cast<std::size_t>(k2)];
-        if (!grid_.inside(ax, ay) || !grid_.inside(bx, by)) continue;
-        const int a = c + grid_.offset(k), b = c + grid_.offset(k2);
-        // a -> b is the diagonal k + 3 (E -> N is (-1, +1), direction 3), b -> a its opposite.
-        const int dab = (k + 3) & 7, dba = (dab + 4) & 7;
-        if (a != goal_ && node_[static_cast<std::size_t>(b)].g < kInf)
-          edges[n_edges++] = {a, b, dab, grid_.edgeCost(cells_.data(), a, dab, b)};
-        if (b != goal_ && node_[static_cast<std::size_t>(a)].g < kInf)
-          edges[n_edges++] = {b, a, dba, grid_.edgeCost(cells_.data(), b, dba, a)};
-      }
-    }
-    cells_[ci] = new_c;
+    // A change moves every edge it touches the same way: those into and out of c, and if
+    // c's lethality changes, the diagonals between its orthogonal neighbours that cut its
+    // corner. Only edges whose head has a finite g can give their tail its rhs.
     Node& nc = node_[ci];
+    const double gc = nc.g;  // c's g before the change (a new lethal cell is settled below)
+    const bool dearer = grid_.multiplier(new_c) > grid_.multiplier(old_c);
+    const bool toggles = (old_c == kLethal) != (new_c == kLethal);
+    if (dearer && gc == kInf && nc.rhs == kInf && !toggles) {  // outside the search so far: nothing depends on c
+      cells_[ci] = new_c;
+      continue;
+    }
+    const int x = c % w_, y = c / w_;
+    const bool interior = x > 0 && y > 0 && x < w_ - 1 && y < h - 1;
+    // Calls f(tail, dir, head) for the changed edges whose head has a finite g, on the
+    // costs in cells_ at the time of the call.
+    const auto forChangedEdges = [&](auto&& f) {
+      if (gc < kInf) {
+        for (int d = 0; d < 8; ++d) {
+          const std::size_t du = static_cast<std::size_t>(d);
+          if (!interior && !grid_.inside(x + CostGrid::kDx[du], y + CostGrid::kDy[du])) continue;
+          const int n = c + grid_.offset(d);
+          if (n != goal_) f(n, (d + 4) & 7, c);
+        }
+      }
+      if (!toggles) return;
+      for (int k = 0; k < 8; k += 2) {  // the orthogonal neighbours k and k + 2 (E-N, N-W, W-S, S-E)
+        const std::size_t ku = static_cast<std::size_t>(k), k2 = static_cast<std::size_t>((k + 2) & 7);
+        if (!interior && (!grid_.inside(x + CostGrid::kDx[ku], y + CostGrid::kDy[ku]) ||
+                          !grid_.inside(x + CostGrid::kDx[k2], y + CostGrid::kDy[k2])))
+          continue;
+        const int a = c + grid_.offset(k), b = c + grid_.offset(static_cast<int>(k2));
+        // a -> b is the diagonal k + 3 (E -> N is (-1, +1), direction 3), b -> a its opposite.
+        const int dab = (k + 3) & 7;
+        if (a != goal_ && node_[static_cast<std::size_t>(b)].g < kInf) f(a, dab, b);
+        if (b != goal_ && node_[static_cast<std::size_t>(a)].g < kInf) f(b, (dab + 4) & 7, a);
+      }
+    };
+    int n_deps = 0;
+    if (dearer) {  // matters only where the tail's rhs came through the edge: found on the old costs
+      forChangedEdges([&](int u, int dir, int v) {
+        const double old_cost = grid_.edgeCost(cells_.data(), u, dir, v);
+        if (old_cost < kInf && node_[static_cast<std::size_t>(u)].rhs == old_cost + node_[static_cast<std::size_t>(v)].g)
+          deps[n_deps++] = u;
+      });
+      cells_[ci] = new_c;
+    } else {  // cheaper: can only lower the tail's rhs
+      cells_[ci] = new_c;
+      forChangedEdges([&](int u, int dir, int v) {
+        const double r = grid_.edgeCost(cells_.data(), u, dir, v) + node_[static_cast<std::size_t>(v)].g;
+        Node& nu = node_[static_cast<std::size_t>(u)];
+        if (r < nu.rhs) {
+          nu.rhs = r;
+          updateVertex(u, u % w_, u / w_);
+          ++stats_.updates;
+        }
+      });
+    }
     const bool settle = new_c == kLethal && c != goal_;
     if (!settle && c != goal_ && !(dearer && nc.rhs == kInf)) {  // c's own rhs: dearer edges cannot lower an infinite one
       const double r = bestRhs(c, x, y);
@@ -127,23 +146,14 @@ void DStarLite::cellsChanged(const std::vector<int>& cells) {
         updateVertex(c, x, y);
       }
     }
-    for (int e = 0; e < n_edges; ++e) {
-      const Edge& ed = edges[e];
-      const double gv = node_[static_cast<std::size_t>(ed.v)].g;
-      const double new_cost = grid_.edgeCost(cells_.data(), ed.u, ed.dir, ed.v);
-      if (new_cost == ed.old_cost) continue;
-      Node& nu = node_[static_cast<std::size_t>(ed.u)];
-      if (new_cost < ed.old_cost) {
-        if (new_cost + gv < nu.rhs) {
-          nu.rhs = new_cost + gv;
-          updateVertex(ed.u, ed.u % w_, ed.u / w_);
-          ++stats_.updates;
-        }
-      } else if (nu.rhs == ed.old_cost + gv) {  // u's rhs came through this edge
-        const int ux = ed.u % w_, uy = ed.u / w_;
-        nu.rhs = bestRhs(ed.u, ux, uy);
-        updateVertex(ed.u, ux, uy);
-        ++stats_.updates;
+    for (int e = 0; e < n_deps; ++e) {
+      const int u = deps[e], ux = u % w_, uy = u / w_;
+      Node& nu = node_[static_cast<std::size_t>(u)];
+      const double r = bestRhs(u, ux, uy);
+      ++stats_.updates;
+      if (r != nu.rhs) {
+        nu.rhs = r;
+        updateVertex(u, ux, uy);
       }
     }
     if (settle) {
@@ -169,13 +179,14 @@ bool DStarLite::exact(int cell) const {
   return open_.empty() || keyNotAbove(calculateKey(cell, grid_.cellX(cell), grid_.cellY(cell)), open_.topKey());
 }
 
-bool DStarLite::satisfied(int s, int x, int y) const {
+inline bool DStarLite::satisfied(int s, int x, int y) const {
   const Node& n = node_[static_cast<std::size_t>(s)];
   return n.g == n.rhs && keyNotAbove(calculateKey(s, x, y), open_.topKey());
 }
 
-bool DStarLite::needsWork() {
+inline bool DStarLite::needsWork() {
   if (!satisfied(start_, sx_, sy_)) return true;
+  if (targets_.empty()) return false;
   // Targets: resume at the first one not yet satisfied.
   for (; next_target_ < targets_.size(); ++next_target_) {
     const Target& t = targets_[next_target_];
