@@ -73,3 +73,9 @@ def wait_for(lock, pred, timeout=15.0):
             return r
         time.sleep(0.05)
     return None
+
+
+def store_diagnostics(table, msg):
+    """Each status of a DiagnosticArray into table: {status name: {key: value}}."""
+    for s in msg.status:
+        table[s.name] = {kv.key: kv.value for kv in s.values}

@@ -15,7 +15,7 @@ from diagnostic_msgs.msg import DiagnosticArray
 from nav_msgs.msg import OccupancyGrid, Odometry
 from sensor_msgs.msg import PointCloud2
 
-from standing_vehicle import cloud, inside, publish_standing, wait_for
+from standing_vehicle import cloud, inside, publish_standing, store_diagnostics, wait_for
 
 # The ground seen: x 6 .. 10 m, y -1 .. 1 m, an organized 17 x 9 "image" (rows along x).
 GROUND = [[(6.0 + 0.5 * r, -1.0 + 0.25 * c, 0.0) for c in range(9)] for r in range(9)]
@@ -71,8 +71,7 @@ class TestFrontierArcBehaviors(unittest.TestCase):
     @classmethod
     def on_diag(cls, msg):
         with cls.lock:
-            for s in msg.status:
-                cls.diag[s.name] = {kv.key: kv.value for kv in s.values}
+            store_diagnostics(cls.diag, msg)
 
     @classmethod
     def feed(cls):

@@ -15,7 +15,7 @@ from geometry_msgs.msg import Point32, PolygonStamped
 from nav_msgs.msg import Odometry
 from sensor_msgs.msg import PointCloud2
 
-from standing_vehicle import cloud, map_is_odom, publish_standing, wait_for
+from standing_vehicle import cloud, map_is_odom, publish_standing, store_diagnostics, wait_for
 
 # Flat ground only (removed as ground): the clouds show no obstacle.
 GROUND = [[(2.0 + 2.0 * r, -4.0 + 2.0 * c, 0.0) for c in range(5)] for r in range(5)]
@@ -60,8 +60,7 @@ class TestObstacleAvoidanceFence(unittest.TestCase):
     @classmethod
     def on_diag(cls, msg):
         with cls.lock:
-            for s in msg.status:
-                cls.diag[s.name] = {kv.key: kv.value for kv in s.values}
+            store_diagnostics(cls.diag, msg)
 
     @classmethod
     def feed(cls):
