@@ -19,6 +19,7 @@
 #include <tf2_ros/transform_broadcaster.h>
 #include <visualization_msgs/MarkerArray.h>
 
+#include <algorithm>
 #include <cmath>
 #include <deque>
 #include <memory>
@@ -314,9 +315,11 @@ private:
     }
   }
 
-  void noteCommand()
+  // `stamp`: sim s the command was made at (its header; the arrival time if unstamped), so
+  // that lockstep waits for the control loop itself, not for late messages from it.
+  void noteCommand(double stamp)
   {
-    last_command_sim_ = sim_->time();
+    last_command_sim_ = std::min(stamp, sim_->time());
     command_wait_expired_ = false;
   }
 
@@ -344,10 +347,24 @@ private:
   void onCommand(const ros::MessageEvent<damn_msgs::Command const>& event)
   {
     const damn_msgs::Command& msg = *event.getMessage();
-    noteCommand();
+    const double stamp = msg.header.stamp.isZero() ? sim_->time() : msg.header.stamp.toSec();
+    noteCommand(stamp);
     if (!msg.valid)
     {
       sim_->brake();
+      return;
+    }
+    // A command made longer than command_timeout ago is a decision about a world that has
+    // moved on (e.g. a starved control loop's backlog): it does not refresh the command, so
+    // the vehicle brakes as if none had come.
+    const double age = sim_->time() - stamp;
+    if (age > vehicle_params_.command_timeout)
+    {
+      ++stale_commands_;
+      ROS_WARN_THROTTLE(1.0, "damn_sim: damn/command from %s ignored: made %.2f s ago (stamp %.2f, sim time %.2f), more "
+                        "than vehicle/command_timeout %.2f s (%lu so far)",
+                        event.getPublisherName().c_str(), age, stamp, sim_->time(), vehicle_params_.command_timeout,
+                        stale_commands_);
       return;
     }
     apply(msg.curvature, msg.speed, "damn/command", event.getPublisherName());
@@ -356,7 +373,7 @@ private:
   void onTwist(const ros::MessageEvent<geometry_msgs::Twist const>& event)
   {
     const geometry_msgs::Twist& msg = *event.getMessage();
-    noteCommand();
+    noteCommand(sim_->time());  // unstamped
     const double v = msg.linear.x;
     double curvature = sim_->state().cmd_curvature;  // hold the curvature when (nearly) stopped
     if (std::abs(v) > 1e-3)
@@ -518,7 +535,8 @@ private:
   }
 
   NodeParams p_;
-  double last_command_sim_ = -1.0;  // sim s of the last damn/command or cmd_vel; < 0: none yet
+  unsigned long stale_commands_ = 0;  // damn/command ignored for being older than command_timeout
+  double last_command_sim_ = -1.0;  // sim s the last damn/command (its stamp) or cmd_vel (arrival) was made at; < 0: none yet
   bool command_wait_expired_ = false;
   long held_count_ = 0;
   double held_wall_ = 0.0;

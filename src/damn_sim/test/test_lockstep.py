@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """rostest: sim_node's lockstep. With max_command_lag 0.2 s and real_time_factor 0, sim time
-stops 0.2 s after the last damn/command, moves on by about that much after each new one, and
-runs free again once no command has come for command_wait_timeout (2 wall s). Sleeps are
+stops 0.2 s after the last damn/command, moves on by about that much after each new one
+(made, by its stamp, no earlier than 0.2 s before), and runs free again once no command has
+come for command_wait_timeout (2 wall s). Sleeps are
 wall time on purpose: sim time is what is being measured."""
 import threading
 import time
@@ -33,8 +34,10 @@ class TestLockstep(unittest.TestCase):
         with self.lock:
             return self.clock
 
-    def send(self):
+    def send(self, stamp=None):
         c = Command(curvature=0.0, speed=1.0, valid=True)
+        if stamp is not None:
+            c.header.stamp = rospy.Time.from_sec(stamp)
         self.pub.publish(c)
 
     def wait_clock(self):
@@ -42,6 +45,20 @@ class TestLockstep(unittest.TestCase):
         while self.now() is None and time.time() < deadline:
             time.sleep(0.01)
         self.assertIsNotNone(self.now(), 'no /clock')
+
+    def test_a_stale_command_does_not_release_sim_time(self):
+        # Lockstep counts a command by when it was made (its stamp): a backlog of old commands
+        # from a starved control loop does not let sim time run on, a fresh one does.
+        self.wait_clock()
+        self.send()
+        time.sleep(1.0)
+        held = self.now()
+        self.send(stamp=held - 2.0)
+        time.sleep(0.5)
+        self.assertAlmostEqual(self.now(), held, delta=1e-6, msg='sim time moved on for a command made 2 s ago')
+        self.send(stamp=held)
+        time.sleep(0.5)
+        self.assertGreater(self.now() - held, 0.1, 'a command stamped at sim time did not release it')
 
     def test_sim_time_waits_for_commands(self):
         self.wait_clock()
