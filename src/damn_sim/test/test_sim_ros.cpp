@@ -64,10 +64,11 @@ struct OdomWatch
   }
 };
 
-void publishCommand(ros::Publisher& pub, double curvature, double speed, bool valid = true)
+// `age`: s of sim time before now that the command is stamped with (made).
+void publishCommand(ros::Publisher& pub, double curvature, double speed, bool valid = true, double age = 0.0)
 {
   damn_msgs::Command c;
-  c.header.stamp = ros::Time::now();
+  c.header.stamp = ros::Time::now() - ros::Duration(age);
   c.curvature = curvature;
   c.speed = speed;
   c.valid = valid;
@@ -224,6 +225,10 @@ TEST(Commands, TwistTurnsCommandDrivesTimeoutBrakes)
   o = odom.get();
   EXPECT_TRUE(std::isfinite(o.pose.pose.position.x));
   EXPECT_NEAR(o.pose.pose.position.x, x_stop, 0.05);
+  // Made 1 s ago (more than command_timeout, 0.5 s): ignored, the vehicle stays put.
+  ASSERT_TRUE(waitSim(1.5, 30.0, every100ms([&] { publishCommand(cmd, 0.0, 2.0, true, 1.0); })));
+  EXPECT_NEAR(odom.get().pose.pose.position.x, x_stop, 0.05);
+  EXPECT_NEAR(odom.get().twist.twist.linear.x, 0.0, 0.05);
   // valid = false brakes even with a speed.
   ASSERT_TRUE(waitSim(1.0, 30.0, every100ms([&] { publishCommand(cmd, 0.0, 3.0, false); })));
   EXPECT_NEAR(odom.get().pose.pose.position.x, x_stop, 0.05);
