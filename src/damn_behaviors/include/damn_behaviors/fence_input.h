@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "damn_behaviors/arc.h"
+#include "damn_behaviors/arc_evaluator.h"
 #include "damn_behaviors/clearance_grid.h"
 
 namespace damn_behaviors {
@@ -29,9 +30,11 @@ class FenceInput {
   bool empty() const { return boundary_.empty(); }
   std::size_t size() const { return boundary_.size(); }
   const std::string& mapFrame() const { return map_frame_; }
-  // The boundary points within `reach` m of `pose` (the vehicle in the map frame), in the
+  // The boundary points within reach(arc) of `pose` (the vehicle in the map frame), in the
   // vehicle's frame, appended to *out.
-  void local(const Pose2D& pose, double reach, std::vector<Point2>* out) const;
+  void local(const Pose2D& pose, const ArcEvaluatorParams& arc, std::vector<Point2>* out) const;
+  // m from base_link: beyond what any arc evaluated with `arc` can touch.
+  static double reach(const ArcEvaluatorParams& arc) { return arc.horizon + arc.front + 5.0; }
   // The vehicle's pose in the map frame from tf (latest); false and *error set if unknown.
   bool lookupPose(const tf2_ros::Buffer& tf, const std::string& base_frame, Pose2D* pose, std::string* error) const;
 

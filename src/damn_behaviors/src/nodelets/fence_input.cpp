@@ -53,8 +53,8 @@ void FenceInput::onPolygon(const geometry_msgs::PolygonStamped::ConstPtr& msg) {
   setBoundary(polygon);
 }
 
-void FenceInput::local(const Pose2D& pose, double reach, std::vector<Point2>* out) const {
-  const double reach2 = reach * reach;
+void FenceInput::local(const Pose2D& pose, const ArcEvaluatorParams& arc, std::vector<Point2>* out) const {
+  const double reach2 = reach(arc) * reach(arc);
   for (const Point2& p : boundary_) {
     double x, y;
     toLocal(pose, p.x, p.y, &x, &y);

@@ -40,7 +40,7 @@ class GeofenceNodelet : public Behavior {
       return false;
     }
     local_.clear();
-    fence_.local(pose, arc_.horizon + arc_.front + 5.0, &local_);
+    fence_.local(pose, arc_, &local_);
     voter_->vote(local_, now.toSec(), pose, vehicle_.speed(), vehicle_.curvature(), vehicle_.measuredCurvature(),
                  turn_->values, speed_->values,
                  &turn_->votes, &speed_->votes);

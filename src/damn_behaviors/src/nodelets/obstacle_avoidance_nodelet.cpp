@@ -99,7 +99,7 @@ class ObstacleAvoidanceNodelet : public Behavior {
       Pose2D map_pose;
       std::string error;
       if (fence_.lookupPose(cloud_.tf(), cloud_.baseFrame(), &map_pose, &error))
-        fence_.local(map_pose, arc_.horizon + arc_.front + 5.0, &base_points_);
+        fence_.local(map_pose, arc_, &base_points_);
       else
         NODELET_WARN_THROTTLE(5.0, "obstacle_avoidance: geofence left out, no %s -> %s transform: %s", fence_.mapFrame().c_str(),
                               cloud_.baseFrame().c_str(), error.c_str());
