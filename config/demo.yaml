@@ -11,7 +11,7 @@ turn_arbiter:
   smoothing_sigma: 0.01
   vote_timeout: 1.0
   behaviors:
-    obstacle_avoidance: {weight: 0.75, veto: true, safety: true}
+    obstacle_avoidance: {weight: 0.75, veto: true, safety: true, required: true}
     limit_turn:         {weight: 0.1, veto: true, safety: true}
     geofence:           {weight: 0.25, veto: true}
     goal_seeking:       {weight: 0.25}
@@ -26,7 +26,7 @@ speed_arbiter:
   vote_timeout: 1.0
   behaviors:
     geofence:           {weight: 0.25, veto: true}
-    obstacle_avoidance: {weight: 0.75, veto: true, safety: true}
+    obstacle_avoidance: {weight: 0.75, veto: true, safety: true, required: true}
     limit_turn:         {weight: 0.1, veto: true, safety: true}
     goal_seeking:       {weight: 0.25}
     teleoperation:      {weight: 0.25}

@@ -10,7 +10,7 @@ turn_arbiter:
   vote_timeout: 1.0    # s
   mode: damn
   behaviors:
-    obstacle_avoidance: {weight: 0.75, veto: true, safety: true}
+    obstacle_avoidance: {weight: 0.75, veto: true, safety: true, required: true}
     limit_turn:         {weight: 0.5, veto: true, safety: true}
     goal_seeking:       {weight: 0.25}
 speed_arbiter:
@@ -23,7 +23,7 @@ speed_arbiter:
   vote_timeout: 1.0
   mode: damn
   behaviors:
-    obstacle_avoidance: {weight: 0.75, safety: true}
+    obstacle_avoidance: {weight: 0.75, safety: true, required: true}
     limit_turn:         {weight: 0.5, safety: true}
     goal_seeking:       {weight: 0.25}
 command_mux:

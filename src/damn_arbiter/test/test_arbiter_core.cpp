@@ -109,6 +109,30 @@ TEST(ArbiterCore, LosingEverySafetyBehaviorIsInvalid) {
   EXPECT_EQ(r.fusion.reason, "no safety behavior has fresh votes");
 }
 
+// Obstacle avoidance stale while limit turn is fresh: "every safety behavior stale" does
+// not hold, but the arbiter must not go on without the behavior that sees obstacles.
+TEST(ArbiterCore, ARequiredBehaviorMissingOrStaleIsInvalid) {
+  ArbiterParams p = turnParams();
+  p.behaviors = {{"avoid", 0.7, true, true, true}, {"limit", 0.1, true, true}, {"goal", 0.2, false, false}};
+  ArbiterCore core(p);
+  core.submit(peaked("limit", 0.0, 0.0), 0.0);
+  core.submit(peaked("goal", 0.0, 0.1), 0.0);
+  const ArbitrationResult& never = core.arbitrate(0.1);  // avoid has not voted yet
+  EXPECT_FALSE(never.fusion.valid);
+  EXPECT_EQ(never.fusion.reason, "required behavior 'avoid' has no fresh votes");
+  EXPECT_DOUBLE_EQ(never.command, p.fallback_command);
+  core.submit(peaked("avoid", 0.2, 0.0), 0.2);
+  EXPECT_TRUE(core.arbitrate(0.3).fusion.valid);
+  core.submit(peaked("limit", 1.5, 0.0), 1.5);
+  core.submit(peaked("goal", 1.5, 0.1), 1.5);
+  const ArbitrationResult& stale = core.arbitrate(1.6);  // avoid 1.4 s old, limit (safety) fresh
+  EXPECT_FALSE(stale.fusion.valid);
+  EXPECT_EQ(stale.fusion.reason, "required behavior 'avoid' has no fresh votes");
+  EXPECT_EQ(stale.fusion.peak_index, -1);
+  core.submit(peaked("avoid", 1.6, 0.0), 1.6);
+  EXPECT_TRUE(core.arbitrate(1.7).fusion.valid);
+}
+
 TEST(ArbiterCore, EveryBadInputIsRejectedAndCountedAndLastGoodKept) {
   ArbiterCore core(turnParams());
   ASSERT_EQ(core.submit(peaked("avoid", 5.0, 0.05), 5.0), RejectReason::kNone);

@@ -19,6 +19,7 @@ CASES = [
     ('weight_negative', {'behaviors': {'a': {'weight': -1.0}}}, '~behaviors/a/weight'),
     ('weight_missing', {'behaviors': {'a': {'veto': True}}}, '~behaviors/a/weight'),
     ('veto_type', {'behaviors': {'a': {'weight': 1.0, 'veto': 'yes'}}}, '~behaviors/a/veto'),
+    ('required_type', {'behaviors': {'a': {'weight': 1.0, 'required': 'yes'}}}, '~behaviors/a/required'),
     ('unknown_key', {'behaviors': {'a': {'weight': 1.0, 'wieght': 2}}}, '~behaviors/a/wieght'),
     ('no_behaviors', {'behaviors': None}, '~behaviors'),
 ]

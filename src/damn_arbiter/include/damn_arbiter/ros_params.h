@@ -22,7 +22,7 @@ void readParam(const ros::NodeHandle& nh, const std::string& name, std::string* 
 [[noreturn]] void failParam(const std::string& name, const std::string& why);
 
 // ~space, ~min, ~max, ~count, ~rate, ~smoothing_sigma, ~vote_timeout, ~mode,
-// ~fallback_command, ~cycle_on_vote, ~behaviors/<name>/{weight, veto, safety}.
+// ~fallback_command, ~cycle_on_vote, ~behaviors/<name>/{weight, veto, safety, required}.
 ArbiterParams loadArbiterParams(const ros::NodeHandle& pnh);
 
 struct CommandMuxParams {

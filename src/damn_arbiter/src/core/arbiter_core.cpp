@@ -71,11 +71,13 @@ RejectReason ArbiterCore::submit(const Ballot& ballot, double now) {
 const ArbitrationResult& ArbiterCore::arbitrate(double now) {
   inputs_.clear();
   bool any_safety = false, safety_fresh = false;
+  const BehaviorStatus* missing = nullptr;  // the first required behavior without fresh votes
   for (BehaviorStatus& b : behaviors_) {
     b.age = b.has_votes ? now - b.stamp : -1.0;
     const double lifetime = b.lifetime > 0.0 ? b.lifetime : params_.vote_timeout;
     b.active = b.has_votes && b.age <= lifetime;
     any_safety |= b.params.safety;
+    if (!b.active && b.params.required && !missing) missing = &b;
     if (!b.active) continue;
     safety_fresh |= b.params.safety;
     inputs_.push_back(Contribution{&b.votes, b.params.weight, b.params.veto});
@@ -86,6 +88,11 @@ const ArbitrationResult& ArbiterCore::arbitrate(double now) {
   if (f.valid && any_safety && !safety_fresh) {
     f.valid = false;
     f.reason = "no safety behavior has fresh votes";
+    f.peak_index = -1;
+  }
+  if (f.valid && missing) {
+    f.valid = false;
+    f.reason = "required behavior '" + missing->params.name + "' has no fresh votes";
     f.peak_index = -1;
   }
   if (f.valid) {

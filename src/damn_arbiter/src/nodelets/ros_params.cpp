@@ -77,19 +77,20 @@ ArbiterParams loadArbiterParams(const ros::NodeHandle& pnh) {
   XmlRpc::XmlRpcValue behaviors;
   if (!pnh.getParam("behaviors", behaviors)) failParam("behaviors", "missing: list the behaviors allowed to vote");
   if (behaviors.getType() != XmlRpc::XmlRpcValue::TypeStruct)
-    failParam("behaviors", "must be a map of behavior name to {weight, veto, safety}");
-  const std::set<std::string> known = {"weight", "veto", "safety"};
+    failParam("behaviors", "must be a map of behavior name to {weight, veto, safety, required}");
+  const std::set<std::string> known = {"weight", "veto", "safety", "required"};
   for (auto& entry : behaviors) {
     const std::string base = "behaviors/" + entry.first;
     if (entry.second.getType() != XmlRpc::XmlRpcValue::TypeStruct) failParam(base, "must be a map with a weight");
     BehaviorParams b;
     b.name = entry.first;
     for (auto& field : entry.second)
-      if (!known.count(field.first)) failParam(base + "/" + field.first, "unknown key (expected weight, veto, safety)");
+      if (!known.count(field.first)) failParam(base + "/" + field.first, "unknown key (expected weight, veto, safety, required)");
     if (!entry.second.hasMember("weight")) failParam(base + "/weight", "missing");
     readParam(pnh, base + "/weight", &b.weight);
     readParam(pnh, base + "/veto", &b.veto);
     readParam(pnh, base + "/safety", &b.safety);
+    readParam(pnh, base + "/required", &b.required);
     p.behaviors.push_back(b);
   }
   checkOrFail(p.check());
