@@ -10,11 +10,12 @@
 //   - plan(): ComputeShortestPath until the start and every target cell (setTargets: e.g.
 //     the cells the behavior will query) have exact costs; only as much of the grid as
 //     that needs is expanded.
-// Flat per-cell arrays (g and rhs side by side, the heap position, the planner's own copy of
-// the cell costs, so that cellsChanged() knows the old edge costs) and an IndexedHeap.
+// Flat per-cell arrays (g and rhs side by side, the direction rhs came through, the heap
+// position, the planner's own copy of the cell costs) and an IndexedHeap.
 // Costs are in cells (multiply by the resolution for metres). Plain C++, no ROS types.
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "damn_planners/cost_grid.h"
@@ -42,7 +43,7 @@ class DStarLite {
   // planner plans on its own copy of the costs, taken at reset() and updated here: a
   // changed cell it is not told of stays at its old cost. Fig. 4's edge-cost update: an
   // edge that got cheaper can only lower its tail's rhs; one that got dearer matters only if
-  // the tail's rhs came through it.
+  // the tail's rhs came through it. Each vertex is re-evaluated once per call.
   void cellsChanged(const std::vector<int>& cells);
   // Cells whose cost-to-goal must be exact after plan() (in addition to the start).
   void setTargets(const std::vector<int>& cells);
@@ -77,6 +78,14 @@ class DStarLite {
   struct Target {
     int cell, x, y;
   };
+  struct Touched {  // a vertex cellsChanged() re-evaluates, and its rhs before
+    int cell;
+    double rhs;
+  };
+  // parent_: the direction of the successor rhs came through (rhs = c(s, succ) + g(succ)),
+  // kNoParent where rhs is infinite or s is the goal; so a raised or dearer successor finds
+  // its dependents without comparing costs. cellsChanged() marks vertices in the high bits.
+  static constexpr std::uint8_t kNoParent = 8, kDirMask = 15, kTouched = 16, kRecompute = 32;
   // [min(g, rhs) + h(start, s) + k_m; min(g, rhs)], as in the paper. Exact (see CostGrid):
   // ties are ties, no rounding tolerance is needed. (Breaking k1 ties deeper first among
   // overconsistent vertices, as A* does, was tried: the same median expansions here.)
@@ -85,7 +94,8 @@ class DStarLite {
     const double m = n.g < n.rhs ? n.g : n.rhs;
     return {m + grid_.heuristic(sx_, sy_, x, y) + km_, m};
   }
-  double bestRhs(int s, int x, int y) const;
+  // min over the successors of c(s, succ) + g(succ), and that successor's direction.
+  double bestRhs(int s, int x, int y, std::uint8_t* dir) const;
   void updateVertex(int s, int x, int y);
   bool satisfied(int s, int x, int y) const;
   bool needsWork();
@@ -94,9 +104,12 @@ class DStarLite {
   const CostGrid& grid_;
   const int w_;
   std::vector<Node> node_;
+  std::vector<std::uint8_t> parent_;
   std::vector<Cost> cells_;  // the costs planned on (reset / cellsChanged)
   IndexedHeap open_;
   std::vector<Target> targets_;
+  std::vector<std::pair<int, Cost>> changes_;  // cellsChanged(): (cell, old cost)
+  std::vector<Touched> touched_;
   std::size_t next_target_ = 0;
   int start_ = -1, goal_ = -1, last_ = -1, sx_ = 0, sy_ = 0;
   double km_ = 0.0;

@@ -3,6 +3,10 @@
 // flat per-cell position array (no hash maps): push, update, remove and pop are O(log n),
 // contains and top O(1). Keys are (k1, k2) pairs compared lexicographically (D* Lite).
 // Four children per node (heap4.h).
+// It is split in two heaps at a key the user sets (setSplit): keys below it (D* Lite's
+// working set: what a replan expands) in a "hot" heap, the rest (the frontier of earlier
+// searches, beyond the start: most of the queue) in a "cold" one; the top is the smaller
+// of their tops. The working set's sifts then only go as deep as the small hot heap.
 #include <cstdint>
 #include <utility>
 #include <vector>
@@ -20,68 +24,124 @@ struct Key {
 class IndexedHeap {
  public:
   void resize(int cells) {
-    pos_.assign(static_cast<std::size_t>(cells), -1);
-    heap_.clear();
+    pos_.assign(static_cast<std::size_t>(cells), kNone);
+    hot_.clear();
+    cold_.clear();
   }
   void clear() {
-    for (const Entry& e : heap_) pos_[static_cast<std::size_t>(e.cell)] = -1;
-    heap_.clear();
+    for (const Entry& e : hot_) pos_[static_cast<std::size_t>(e.cell)] = kNone;
+    for (const Entry& e : cold_) pos_[static_cast<std::size_t>(e.cell)] = kNone;
+    hot_.clear();
+    cold_.clear();
   }
-  bool empty() const { return heap_.empty(); }
-  std::size_t size() const { return heap_.size(); }
-  bool contains(int cell) const { return pos_[static_cast<std::size_t>(cell)] >= 0; }
-  int top() const { return heap_.front().cell; }
-  Key topKey() const { return heap_.front().key; }
-  // Inserts the cell or changes its key.
+  bool empty() const { return hot_.empty() && cold_.empty(); }
+  std::size_t size() const { return hot_.size() + cold_.size(); }
+  bool contains(int cell) const { return pos_[static_cast<std::size_t>(cell)] != kNone; }
+  int top() const { return minHeap().front().cell; }
+  Key topKey() const { return minHeap().front().key; }
+  // Keys below `split` go to the hot heap from now on (any split is correct).
+  void setSplit(const Key& split) { split_ = split; }
+  // Inserts the cell or changes its key (an unchanged key: nothing to do).
   void push(int cell, const Key& key) {
-    std::int32_t& p = pos_[static_cast<std::size_t>(cell)];
-    if (p >= 0) {
-      const Key old = heap_[static_cast<std::size_t>(p)].key;
-      heap_[static_cast<std::size_t>(p)].key = key;
-      if (key < old) up(static_cast<std::size_t>(p));
-      else down(static_cast<std::size_t>(p));
-      return;
+    const std::int32_t p = pos_[static_cast<std::size_t>(cell)];
+    if (p == kNone) {
+      insert(cell, key);
+    } else if ((p >= 0) != (key < split_)) {  // crosses the split
+      move(cell, p, key);
+    } else if (p >= 0) {
+      update<false>(static_cast<std::size_t>(p), key);
+    } else {
+      update<true>(coldIndex(p), key);
     }
-    p = static_cast<std::int32_t>(heap_.size());
-    heap_.push_back({key, cell});
-    up(heap_.size() - 1);
   }
   void remove(int cell) {
-    std::int32_t& p = pos_[static_cast<std::size_t>(cell)];
-    if (p < 0) return;
-    const std::size_t i = static_cast<std::size_t>(p);
-    p = -1;
-    const Entry last = heap_.back();
-    heap_.pop_back();
-    if (i == heap_.size()) return;
-    const Key old = heap_[i].key;
-    place(i, last);
-    if (last.key < old) up(i);
-    else down(i);
+    const std::int32_t p = pos_[static_cast<std::size_t>(cell)];
+    if (p != kNone) removeAt(p);
   }
   void pop() { remove(top()); }
-  std::size_t bytes() const { return pos_.capacity() * sizeof(std::int32_t) + heap_.capacity() * sizeof(Entry); }
+  std::size_t bytes() const {
+    return pos_.capacity() * sizeof(std::int32_t) + (hot_.capacity() + cold_.capacity()) * sizeof(Entry);
+  }
 
  private:
   struct Entry {
     Key key;
     int cell;
   };
+  // pos_: i >= 0 at hot_[i], kNone (-1) not queued, -2 - i at cold_[i].
+  static constexpr std::int32_t kNone = -1;
+  static std::size_t coldIndex(std::int32_t p) { return static_cast<std::size_t>(-2 - p); }
+  const std::vector<Entry>& minHeap() const {
+    if (hot_.empty()) return cold_;
+    if (cold_.empty()) return hot_;
+    return cold_.front().key < hot_.front().key ? cold_ : hot_;
+  }
+  template <bool Cold>
+  std::vector<Entry>& heap() {
+    return Cold ? cold_ : hot_;
+  }
+  template <bool Cold>
   void place(std::size_t i, const Entry& e) {
-    heap_[i] = e;
-    pos_[static_cast<std::size_t>(e.cell)] = static_cast<std::int32_t>(i);
+    heap<Cold>()[i] = e;
+    pos_[static_cast<std::size_t>(e.cell)] = Cold ? -2 - static_cast<std::int32_t>(i) : static_cast<std::int32_t>(i);
   }
-  void up(std::size_t i) {
-    const Entry e = heap_[i];
-    heap4::siftUp(heap_, i, e, keyLess, [this](std::size_t j, const Entry& x) { place(j, x); });
+  template <bool Cold>
+  void up(std::size_t i, Entry e) {  // e by value: it may be an element that the sift moves
+    heap4::siftUp(heap<Cold>(), i, e, keyLess, [this](std::size_t j, const Entry& x) { place<Cold>(j, x); });
   }
-  void down(std::size_t i) {
-    const Entry e = heap_[i];
-    heap4::siftDown(heap_, i, e, keyLess, [this](std::size_t j, const Entry& x) { place(j, x); });
+  template <bool Cold>
+  void down(std::size_t i, Entry e) {
+    heap4::siftDown(heap<Cold>(), i, e, keyLess, [this](std::size_t j, const Entry& x) { place<Cold>(j, x); });
+  }
+  // To the other heap: rare, kept out of line so that push() stays small.
+  __attribute__((noinline)) void move(int cell, std::int32_t p, const Key& key) {
+    removeAt(p);
+    insert(cell, key);
+  }
+  void insert(int cell, const Key& key) {
+    if (key < split_) insertInto<false>(cell, key);
+    else insertInto<true>(cell, key);
+  }
+  template <bool Cold>
+  void insertInto(int cell, const Key& key) {
+    std::vector<Entry>& h = heap<Cold>();
+    h.push_back({key, cell});
+    up<Cold>(h.size() - 1, h.back());
+  }
+  template <bool Cold>
+  void update(std::size_t i, const Key& key) {
+    Entry& e = heap<Cold>()[i];
+    if (key < e.key) {
+      e.key = key;
+      up<Cold>(i, e);
+    } else if (e.key < key) {
+      e.key = key;
+      down<Cold>(i, e);
+    }
+  }
+  // Fills slot i, whose entry has left, with e.
+  template <bool Cold>
+  void refill(std::size_t i, const Entry& e) {
+    const Key old = heap<Cold>()[i].key;
+    if (e.key < old) up<Cold>(i, e);
+    else down<Cold>(i, e);
+  }
+  void removeAt(std::int32_t p) {
+    if (p >= 0) removeAt<false>(static_cast<std::size_t>(p));
+    else removeAt<true>(coldIndex(p));
+  }
+  template <bool Cold>
+  void removeAt(std::size_t i) {
+    std::vector<Entry>& h = heap<Cold>();
+    pos_[static_cast<std::size_t>(h[i].cell)] = kNone;
+    const Entry last = h.back();
+    h.pop_back();
+    if (i < h.size()) refill<Cold>(i, last);
   }
   static bool keyLess(const Entry& a, const Entry& b) { return a.key < b.key; }
-  std::vector<Entry> heap_;
+  std::vector<Entry> hot_, cold_;
   std::vector<std::int32_t> pos_;
+  Key split_{0.0, 0.0};
 };
 
 }  // namespace damn_planners

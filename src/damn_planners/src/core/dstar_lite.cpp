@@ -1,6 +1,7 @@
 #include "damn_planners/dstar_lite.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace damn_planners {
@@ -8,12 +9,14 @@ namespace damn_planners {
 DStarLite::DStarLite(const CostGrid& grid) : grid_(grid), w_(grid.width()) {
   const std::size_t n = static_cast<std::size_t>(grid.size());
   node_.assign(n, {kInf, kInf});
+  parent_.assign(n, kNoParent);
   cells_ = grid.cells();
   open_.resize(grid.size());
 }
 
 void DStarLite::reset(int start, int goal) {
   std::fill(node_.begin(), node_.end(), Node{kInf, kInf});
+  std::fill(parent_.begin(), parent_.end(), kNoParent);
   cells_ = grid_.cells();
   open_.clear();
   start_ = last_ = start;
@@ -48,12 +51,17 @@ inline void DStarLite::shiftKeys() {
   last_ = start_;
 }
 
-inline double DStarLite::bestRhs(int s, int x, int y) const {
+inline double DStarLite::bestRhs(int s, int x, int y, std::uint8_t* dir) const {
   double best = kInf;
-  grid_.forEachEdge(cells_.data(), s, x, y, [&](int, int n, double c) {
+  int best_d = kNoParent;
+  grid_.forEachEdge(cells_.data(), s, x, y, [&](int d, int n, double c) {
     const double v = c + node_[static_cast<std::size_t>(n)].g;
-    if (v < best) best = v;
+    if (v < best) {
+      best = v;
+      best_d = d;
+    }
   });
+  *dir = static_cast<std::uint8_t>(best_d);
   return best;
 }
 
@@ -69,101 +77,125 @@ void DStarLite::cellsChanged(const std::vector<int>& cells) {
     return;
   }
   shiftKeys();
+  open_.setSplit(calculateKey(start_, sx_, sy_));  // as in plan()
   const int h = grid_.height(), n_cells = grid_.size();
-  int deps[16];  // tails whose rhs came through an edge that gets dearer
+  // All the new costs first: each edge is then tested on its final cost, and a vertex that
+  // several changes touch is re-evaluated once (an obstacle appears as a block of cells).
+  changes_.clear();
   for (const int c : cells) {
     if (c < 0 || c >= n_cells) continue;
     const std::size_t ci = static_cast<std::size_t>(c);
     const Cost old_c = cells_[ci], new_c = grid_.at(c);
     if (old_c == new_c) continue;  // a duplicate, or not changed
-    if (grid_.multiplier(old_c) == grid_.multiplier(new_c)) {  // e.g. unknown -> free: no edge changes
-      cells_[ci] = new_c;
-      continue;
-    }
+    cells_[ci] = new_c;
+    if (grid_.multiplier(old_c) != grid_.multiplier(new_c)) changes_.push_back({c, old_c});  // else (unknown -> free) no edge changes
+  }
+  touched_.clear();
+  const auto touch = [&](int u) {
+    std::uint8_t& p = parent_[static_cast<std::size_t>(u)];
+    if (p & kTouched) return;
+    p |= kTouched;
+    touched_.push_back({u, node_[static_cast<std::size_t>(u)].rhs});
+  };
+  for (const auto& change : changes_) {
     // A change moves every edge it touches the same way: those into and out of c, and if
     // c's lethality changes, the diagonals between its orthogonal neighbours that cut its
     // corner. Only edges whose head has a finite g can give their tail its rhs.
-    Node& nc = node_[ci];
-    const double gc = nc.g;  // c's g before the change (a new lethal cell is settled below)
-    const bool dearer = grid_.multiplier(new_c) > grid_.multiplier(old_c);
+    const int c = change.first;
+    const std::size_t ci = static_cast<std::size_t>(c);
+    const Cost old_c = change.second, new_c = cells_[ci];
+    const bool cheaper = grid_.multiplier(new_c) < grid_.multiplier(old_c);
     const bool toggles = (old_c == kLethal) != (new_c == kLethal);
-    if (dearer && gc == kInf && nc.rhs == kInf && !toggles) {  // outside the search so far: nothing depends on c
-      cells_[ci] = new_c;
-      continue;
-    }
-    const int x = c % w_, y = c / w_;
-    const bool interior = x > 0 && y > 0 && x < w_ - 1 && y < h - 1;
-    // Calls f(tail, dir, head) for the changed edges whose head has a finite g, on the
-    // costs in cells_ at the time of the call.
-    const auto forChangedEdges = [&](auto&& f) {
-      if (gc < kInf) {
-        for (int d = 0; d < 8; ++d) {
-          const std::size_t du = static_cast<std::size_t>(d);
-          if (!interior && !grid_.inside(x + CostGrid::kDx[du], y + CostGrid::kDy[du])) continue;
-          const int n = c + grid_.offset(d);
-          if (n != goal_) f(n, (d + 4) & 7, c);
-        }
+    // The changed edge u -> v (direction dir): re-evaluate u if its rhs came through it
+    // (it may be dearer), else lower u's rhs if the edge got cheaper. Edge costs are > 0,
+    // so the goal (rhs 0, no parent) is never touched.
+    const auto edge = [&](int u, int dir, int v) {
+      std::uint8_t& p = parent_[static_cast<std::size_t>(u)];
+      if ((p & (kDirMask | kRecompute)) == dir) {
+        touch(u);
+        p |= kRecompute;
+        return;
+      }
+      if (!cheaper || (p & kRecompute)) return;
+      const double r = grid_.edgeCost(cells_.data(), u, dir, v) + node_[static_cast<std::size_t>(v)].g;
+      Node& nu = node_[static_cast<std::size_t>(u)];
+      if (r < nu.rhs) {
+        touch(u);
+        nu.rhs = r;
+        p = static_cast<std::uint8_t>((p & ~kDirMask) | dir);
+      }
+    };
+    // in(d): the neighbour in direction d is inside the grid.
+    const auto scan = [&](auto in) {
+      if (node_[ci].g < kInf) {  // c's g before the change (a new lethal cell is settled below)
+        for (int d = 0; d < 8; ++d)
+          if (in(d)) edge(c + grid_.offset(d), (d + 4) & 7, c);
       }
       if (!toggles) return;
       for (int k = 0; k < 8; k += 2) {  // the orthogonal neighbours k and k + 2 (E-N, N-W, W-S, S-E)
-        const std::size_t ku = static_cast<std::size_t>(k), k2 = static_cast<std::size_t>((k + 2) & 7);
-        if (!interior && (!grid_.inside(x + CostGrid::kDx[ku], y + CostGrid::kDy[ku]) ||
-                          !grid_.inside(x + CostGrid::kDx[k2], y + CostGrid::kDy[k2])))
-          continue;
-        const int a = c + grid_.offset(k), b = c + grid_.offset(static_cast<int>(k2));
+        if (!in(k) || !in((k + 2) & 7)) continue;
+        const int a = c + grid_.offset(k), b = c + grid_.offset((k + 2) & 7);
         // a -> b is the diagonal k + 3 (E -> N is (-1, +1), direction 3), b -> a its opposite.
         const int dab = (k + 3) & 7;
-        if (a != goal_ && node_[static_cast<std::size_t>(b)].g < kInf) f(a, dab, b);
-        if (b != goal_ && node_[static_cast<std::size_t>(a)].g < kInf) f(b, (dab + 4) & 7, a);
+        edge(a, dab, b);
+        edge(b, (dab + 4) & 7, a);
       }
     };
-    int n_deps = 0;
-    if (dearer) {  // matters only where the tail's rhs came through the edge: found on the old costs
-      forChangedEdges([&](int u, int dir, int v) {
-        const double old_cost = grid_.edgeCost(cells_.data(), u, dir, v);
-        if (old_cost < kInf && node_[static_cast<std::size_t>(u)].rhs == old_cost + node_[static_cast<std::size_t>(v)].g)
-          deps[n_deps++] = u;
-      });
-      cells_[ci] = new_c;
-    } else {  // cheaper: can only lower the tail's rhs
-      cells_[ci] = new_c;
-      forChangedEdges([&](int u, int dir, int v) {
-        const double r = grid_.edgeCost(cells_.data(), u, dir, v) + node_[static_cast<std::size_t>(v)].g;
-        Node& nu = node_[static_cast<std::size_t>(u)];
-        if (r < nu.rhs) {
-          nu.rhs = r;
-          updateVertex(u, u % w_, u / w_);
-          ++stats_.updates;
+    const int x = c % w_, y = c / w_;
+    const bool interior = x > 0 && y > 0 && x < w_ - 1 && y < h - 1;
+    if (interior && !cheaper) {
+      // The common case, as scan() but only the parent tests: a tail's rhs came through a
+      // changed edge if its parent is c or, if c's lethality toggles, for an orthogonal
+      // neighbour in direction d (from c), across c's corner: d + 3 or d + 5 (from it).
+      // Bit q of kBack[toggles][d]: parent q is one of those (q >= 8: none, or marked).
+      static constexpr auto kBack = [] {
+        std::array<std::array<std::uint64_t, 8>, 2> m{};
+        for (int t = 0; t < 2; ++t)
+          for (int d = 0; d < 8; ++d)
+            m[t][d] = (1ull << ((d + 4) & 7)) | (t && !(d & 1) ? (1ull << ((d + 3) & 7)) | (1ull << ((d + 5) & 7)) : 0);
+        return m;
+      }();
+      if (node_[ci].g < kInf || toggles) {
+        const auto& back = kBack[toggles];
+        for (int d = 0; d < 8; ++d) {
+          std::uint8_t& p = parent_[static_cast<std::size_t>(c + grid_.offset(d))];
+          if (back[d] >> (p & (kDirMask | kRecompute)) & 1) {
+            touch(c + grid_.offset(d));
+            p |= kRecompute;
+          }
         }
+      }
+    } else if (interior) {
+      scan([](int) { return true; });
+    } else {
+      scan([&](int d) {
+        return grid_.inside(x + CostGrid::kDx[static_cast<std::size_t>(d)], y + CostGrid::kDy[static_cast<std::size_t>(d)]);
       });
     }
-    const bool settle = new_c == kLethal && c != goal_;
-    if (!settle && c != goal_ && !(dearer && nc.rhs == kInf)) {  // c's own rhs: dearer edges cannot lower an infinite one
-      const double r = bestRhs(c, x, y);
-      ++stats_.updates;
-      if (r != nc.rhs) {
-        nc.rhs = r;
-        updateVertex(c, x, y);
-      }
+    // c's own rhs: dearer edges cannot lower an infinite one; a new lethal cell is settled.
+    if (c != goal_ && (new_c == kLethal || cheaper || (parent_[ci] & kDirMask) != kNoParent)) {
+      touch(c);
+      parent_[ci] |= kRecompute;
     }
-    for (int e = 0; e < n_deps; ++e) {
-      const int u = deps[e], ux = u % w_, uy = u / w_;
-      Node& nu = node_[static_cast<std::size_t>(u)];
-      const double r = bestRhs(u, ux, uy);
-      ++stats_.updates;
-      if (r != nu.rhs) {
-        nu.rhs = r;
-        updateVertex(u, ux, uy);
-      }
+  }
+  for (const Touched& t : touched_) {
+    const int u = t.cell, ux = u % w_, uy = u / w_;
+    const std::size_t ui = static_cast<std::size_t>(u);
+    Node& nu = node_[ui];
+    std::uint8_t& p = parent_[ui];
+    ++stats_.updates;
+    if (cells_[ui] == kLethal) {
+      // Every edge into and out of a lethal cell is infinite, so its g is too and, its
+      // dependents being re-evaluated here, no neighbour's rhs depends on it: settled here
+      // rather than raised by an expansion in plan(), one per new obstacle cell.
+      nu.g = nu.rhs = kInf;
+      p = kNoParent;
+      open_.remove(u);
+      continue;
     }
-    if (settle) {
-      // Every edge into and out of a lethal cell is infinite, so its g is too and, once the
-      // edges above are updated (with its old g), no neighbour's rhs depends on it: settled
-      // here rather than raised by an expansion in plan(), one per new obstacle cell.
-      nc.g = nc.rhs = kInf;
-      open_.remove(c);
-      ++stats_.updates;
-    }
+    if (p & kRecompute) nu.rhs = bestRhs(u, ux, uy, &p);
+    else p &= kDirMask;
+    if (nu.rhs != t.rhs) updateVertex(u, ux, uy);
   }
 }
 
@@ -199,6 +231,8 @@ inline bool DStarLite::needsWork() {
 bool DStarLite::plan() {
   if (!initialized()) return false;
   shiftKeys();
+  // What this replan expands has keys below the start's (about): the queue's hot part.
+  open_.setSplit(calculateKey(start_, sx_, sy_));
   stats_.expansions = stats_.raised = stats_.rekeyed = 0;
   const Cost* cells = cells_.data();
   for (;;) {
@@ -217,28 +251,34 @@ bool DStarLite::plan() {
         nu.g = nu.rhs;
         open_.pop();
         const double gu = nu.g;
-        grid_.forEachEdge(cells, u, ux, uy, [&](int d, int s, double c) {  // symmetric: c(s, u)
-          if (s == goal_) return;
+        // Symmetric: c(s, u). Edge costs are > 0: the goal's rhs (0) is never lowered.
+        grid_.forEachEdge(cells, u, ux, uy, [&](int d, int s, double c) {
           Node& ns = node_[static_cast<std::size_t>(s)];
           if (c + gu < ns.rhs) {
             ns.rhs = c + gu;
+            parent_[static_cast<std::size_t>(s)] = static_cast<std::uint8_t>((d + 4) & 7);
             updateVertex(s, ux + CostGrid::kDx[static_cast<std::size_t>(d)], uy + CostGrid::kDy[static_cast<std::size_t>(d)]);
           }
         });
       } else {  // underconsistent: raise
-        const double g_old = nu.g;
         nu.g = kInf;
         ++stats_.raised;
+        const bool interior = ux > 0 && uy > 0 && ux < w_ - 1 && uy < grid_.height() - 1;
         updateVertex(u, ux, uy);
-        grid_.forEachEdge(cells, u, ux, uy, [&](int d, int s, double c) {
-          if (s == goal_) return;
+        // The neighbours whose rhs came through u (never the goal: it has no parent). A
+        // parent's edge is finite: no edge costs needed to find them.
+        for (int d = 0; d < 8; ++d) {
+          const int x = ux + CostGrid::kDx[static_cast<std::size_t>(d)], y = uy + CostGrid::kDy[static_cast<std::size_t>(d)];
+          if (!interior && !grid_.inside(x, y)) continue;
+          const int s = u + grid_.offset(d);
+          std::uint8_t& p = parent_[static_cast<std::size_t>(s)];
+          if (p != ((d + 4) & 7)) continue;
           Node& ns = node_[static_cast<std::size_t>(s)];
-          if (ns.rhs == c + g_old) {
-            const int x = ux + CostGrid::kDx[static_cast<std::size_t>(d)], y = uy + CostGrid::kDy[static_cast<std::size_t>(d)];
-            ns.rhs = bestRhs(s, x, y);
-            updateVertex(s, x, y);
-          }
-        });
+          const double r = bestRhs(s, x, y, &p);
+          if (r == ns.rhs) continue;  // a tie: another successor gives the same rhs
+          ns.rhs = r;
+          updateVertex(s, x, y);
+        }
       }
     }
     // Expanding for a later target cannot unsettle an earlier one, but check once more.
@@ -274,14 +314,21 @@ bool DStarLite::path(std::vector<int>* cells) const {
 }
 
 std::size_t DStarLite::bytes() const {
-  return node_.capacity() * sizeof(Node) + cells_.capacity() * sizeof(Cost) + open_.bytes() + targets_.capacity() * sizeof(Target);
+  return node_.capacity() * sizeof(Node) + parent_.capacity() + cells_.capacity() * sizeof(Cost) + open_.bytes() +
+         targets_.capacity() * sizeof(Target) + changes_.capacity() * sizeof(changes_[0]) + touched_.capacity() * sizeof(Touched);
 }
 
 std::string DStarLite::checkInvariants() const {
   for (int s = 0; s < grid_.size(); ++s) {
     const Node& n = node_[static_cast<std::size_t>(s)];
-    const double want = s == goal_ ? 0.0 : bestRhs(s, s % w_, s / w_);
+    std::uint8_t dir = kNoParent;
+    const double want = s == goal_ ? 0.0 : bestRhs(s, s % w_, s / w_, &dir);
     if (n.rhs != want) return "cell " + std::to_string(s) + ": rhs " + std::to_string(n.rhs) + " != " + std::to_string(want);
+    const std::uint8_t p = parent_[static_cast<std::size_t>(s)];
+    if (want == kInf || s == goal_ ? p != kNoParent
+                                   : p >= kNoParent || n.rhs != grid_.edgeCost(cells_.data(), s, p, s + grid_.offset(p)) +
+                                                                       node_[static_cast<std::size_t>(s + grid_.offset(p))].g)
+      return "cell " + std::to_string(s) + ": rhs does not come through its parent direction";
     if ((n.g != n.rhs) != open_.contains(s)) return "cell " + std::to_string(s) + ": queued iff inconsistent violated";
   }
   return "";
