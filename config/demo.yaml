@@ -44,6 +44,10 @@ limit_turn:
   max_lateral_accel: 2.0
 goal_seeking:
   rate: 5.0
+  # 1/m, half the turn range: a narrow hump (the default 0.03) votes the same -1 on every arc
+  # more than about 0.07 from pure pursuit's, so when that arc is blocked goal seeking has no
+  # say among the free ones (claims batch, damn_behaviors README: 66 of 72 goals, 64 with 0.03).
+  turn_width: 0.1
   cruise_speed: 3.0
   arrival_radius: 3.0
 mode_manager:
