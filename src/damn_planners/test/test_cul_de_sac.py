@@ -56,7 +56,7 @@ class CulDeSacTest(unittest.TestCase):
         self.assertLess(r['path_length'], 120.0)
 
     def test_ompl_escapes_the_trap(self):
-        r, log = run(self.tmp, 'cross_country.launch', 'planner:=ompl', 'timeout:=120')
+        r, log = run(self.tmp, 'cross_country.launch', 'planner:=ompl', 'timeout:=180')
         # The OMPL nodelet planned (its load message), and D* Lite did not run.
         self.assertIn('ompl: rrtstar Dubins', log)
         self.assertNotIn('dstar: planning to goal', log)
@@ -64,7 +64,8 @@ class CulDeSacTest(unittest.TestCase):
         self.assertEqual(r['outcome'], 'goal')
         self.assertEqual(r['collisions'], 0, r)
         # RRT* in 0.2 s is far from optimal: 71..133 m in 31 runs (27..49 s); wandering in the U is
-        # longer. 120 s: a run that replans badly (a CI run was at 106 m after 90 s) still counts.
+        # longer. 180 s: a run that replans badly still counts (a CI run was at 106 m after 90 s, a
+        # clean-clone run at 104 m after 120 s, 1 of 10 that day); the path bound below is the test.
         self.assertGreater(r['path_length'], 70.0)
         self.assertLess(r['path_length'], 150.0)
 
