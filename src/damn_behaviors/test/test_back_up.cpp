@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <vector>
 
 #include "damn_behaviors/arc.h"
@@ -124,7 +125,7 @@ TEST(BackUp, EndsWhenEscapedOrFarEnoughOrRearBlocked) {
   EXPECT_FALSE(c.update(3.0, blocked, blocked, -1.0, 0.0, at(-1.0, 0), 3.75));  // rear blocked
 }
 
-TEST(BackUp, RemembersTheDeadEndAsAWallAcrossItsMouth) {
+TEST(BackUp, RemembersTheDeadEndAsAWallAheadOfTheFront) {
   BackUpParams p;
   ObstacleVoteParams v;
   BackUp b(p, v);
@@ -141,6 +142,40 @@ TEST(BackUp, RemembersTheDeadEndAsAWallAcrossItsMouth) {
   }
   b.deadEnds(2.0 + p.dead_end_memory + 0.1, &wall);
   EXPECT_TRUE(wall.empty());  // forgotten
+}
+
+TEST(BackUp, AddsAWallAcrossTheMouthOnceBackedUpFarEnough) {
+  BackUpParams p;
+  ObstacleVoteParams v;
+  const std::vector<double> blocked(41, 0.5), clear(41, 20.0);
+  const Pose2D stuck{10.0, 5.0, M_PI / 2};  // facing +y
+  const double reach = 4.5;                 // clearance zone ahead of base_link
+  const auto backedUp = [&](double distance, double t_end) {
+    auto b = std::make_unique<BackUp>(p, v);
+    b->update(0.0, blocked, clear, 0.0, 0.0, stuck, reach);
+    EXPECT_TRUE(b->update(2.0, blocked, clear, 0.0, 0.0, stuck, reach));
+    // The rear is blocked `distance` m back: the manoeuvre ends there.
+    EXPECT_FALSE(b->update(t_end, blocked, blocked, -1.0, 0.0, Pose2D{10.0, 5.0 - distance, M_PI / 2}, reach));
+    return b;
+  };
+  std::vector<Point2> wall;
+  // Not far enough back: a wall at the mouth would cut across the clearance zone.
+  backedUp(reach + 0.9, 8.0)->deadEnds(9.0, &wall);
+  for (const Point2& q : wall) EXPECT_NEAR(q.y, 5.0 + reach + 0.5, 1e-4);  // only the one ahead
+  auto b = backedUp(reach + 1.1, 8.0);
+  b->deadEnds(9.0, &wall);
+  std::size_t at_mouth = 0;
+  for (const Point2& q : wall) {
+    if (std::abs(q.y - 5.0) > 1e-4) {
+      EXPECT_NEAR(q.y, 5.0 + reach + 0.5, 1e-4);
+      continue;
+    }
+    ++at_mouth;  // through base_link where it stood
+    EXPECT_LE(std::abs(q.x - 10.0), 0.5 * p.dead_end_width + 1e-4);
+  }
+  EXPECT_GT(at_mouth, 10u);
+  b->deadEnds(8.0 + p.dead_end_memory + 0.1, &wall);
+  EXPECT_TRUE(wall.empty());  // both forgotten
 }
 
 TEST(BackUp, SpeedVotesBackUpOnlyWhileBackingUp) {

@@ -10,9 +10,13 @@
 //   BACKING --(a forward arc free for escape_distance, or max_distance backed up,
 //              or the rear blocked)--> FORWARD
 //
-// Where it got stuck is remembered for `dead_end_memory` s as a wall across the dead end's
-// mouth (deadEnds(), in the odom frame, added to the obstacles by ArcVoter): otherwise the
-// vehicle, free again, would drive straight back in.
+// Where it got stuck is remembered for `dead_end_memory` s as walls (deadEnds(), in the
+// odom frame, added to the obstacles by ArcVoter): otherwise the vehicle, free again, would
+// drive straight back in. One goes just ahead of the front bumper when backing up starts;
+// when it ends, a second goes across the dead end's mouth, through base_link where the
+// vehicle stood stuck, if the vehicle has backed up far enough (front + 1 m) for that line
+// to be clear of its footprint. The first alone does not keep the vehicle out: the arcs
+// back in end at the obstacles short of it, and look as free as before.
 //
 // Backward arcs: driving backwards along curvature k traces the forward arc of curvature k
 // mirrored in x (the circle is the same), with the footprint's front and rear swapped, so
@@ -34,8 +38,8 @@ struct BackUpParams {
   double max_distance = 10.0;    // m backed up in one manoeuvre at most
   double stopped_speed = 0.1;    // m/s, |speed| below which the vehicle counts as stopped
   double stuck_speed = 0.5;      // m/s, a safe speed on the driven arc below which a stopped vehicle is stuck
-  double dead_end_memory = 60.0; // s a dead end is remembered as a wall across its mouth
-  double dead_end_width = 5.0;   // m, length of that wall (centred on the vehicle's axis)
+  double dead_end_memory = 60.0; // s a dead end is remembered (its walls, see above)
+  double dead_end_width = 5.0;   // m, length of those walls (centred on the vehicle's axis)
 
   std::string check() const;  // "" if usable, else "<field>: <reason>"
 };
@@ -83,12 +87,14 @@ class BackUp {
   bool forwardBlocked(const std::vector<double>& forward, double speed) const;
   bool stuck(const std::vector<double>& forward, double speed, double safe_speed) const;
   static double best(const std::vector<double>& d);
+  // A dead-end wall across `at`'s axis, `ahead` m in front of it.
+  void addWall(double t, const Pose2D& at, double ahead);
 
   BackUpParams p_;
   ObstacleVoteParams votes_;
   bool backing_ = false;
   double blocked_since_ = -1.0;  // s; < 0: not blocked
-  double start_x_ = 0.0, start_y_ = 0.0;
+  Pose2D start_;  // where backing up started (odom frame)
   int manoeuvres_ = 0;
   struct DeadEnd {
     double t;

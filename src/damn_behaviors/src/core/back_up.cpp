@@ -66,23 +66,31 @@ bool BackUp::update(double t, const std::vector<double>& forward, const std::vec
     if (forwardBlocked(rear, 0.0)) return false;  // boxed in (or no rear evaluated): stay stopped
     backing_ = true;
     blocked_since_ = -1.0;
-    start_x_ = x;
-    start_y_ = y;
+    start_ = pose;
     ++manoeuvres_;
-    if (p_.dead_end_width > 0 && p_.dead_end_memory > 0) {
-      // The wall: across the axis, just ahead of the footprint's front.
-      double ax, ay, bx, by;
-      toParent(pose, front + 0.5, 0.5 * p_.dead_end_width, &ax, &ay);
-      toParent(pose, front + 0.5, -0.5 * p_.dead_end_width, &bx, &by);
-      dead_ends_.push_back({t, {static_cast<float>(ax), static_cast<float>(ay)}, {static_cast<float>(bx), static_cast<float>(by)}});
-    }
+    addWall(t, pose, front + 0.5);  // across the dead end, just ahead of the footprint's front
     return true;
   }
+  const double backed = std::hypot(x - start_.x, y - start_.y);
   const bool escaped = best(forward) >= p_.escape_distance;
-  const bool far = std::hypot(x - start_x_, y - start_y_) >= p_.max_distance;
+  const bool far = backed >= p_.max_distance;
   const bool rear_blocked = forwardBlocked(rear, speed);
-  if (escaped || far || rear_blocked) backing_ = false;
+  if (escaped || far || rear_blocked) {
+    backing_ = false;
+    // Across its mouth, where the vehicle stood: arcs back in now end there, short of the
+    // obstacles (the first wall is beyond them). Only once that line is clear of the
+    // clearance zone ahead, or it would block the way out.
+    if (backed >= front + 1.0) addWall(t, start_, 0.0);
+  }
   return backing_;
+}
+
+void BackUp::addWall(double t, const Pose2D& at, double ahead) {
+  if (!(p_.dead_end_width > 0 && p_.dead_end_memory > 0)) return;
+  double ax, ay, bx, by;
+  toParent(at, ahead, 0.5 * p_.dead_end_width, &ax, &ay);
+  toParent(at, ahead, -0.5 * p_.dead_end_width, &bx, &by);
+  dead_ends_.push_back({t, {static_cast<float>(ax), static_cast<float>(ay)}, {static_cast<float>(bx), static_cast<float>(by)}});
 }
 
 void BackUp::deadEnds(double t, std::vector<Point2>* out) {
