@@ -16,6 +16,19 @@ TEST(PurePursuit, ArcThroughGoal) {
   EXPECT_DOUBLE_EQ(purePursuitCurvature(-5, -1, 0.2), -0.2); // behind, to the right
 }
 
+TEST(GoalSeeking, PurePursuitLookaheadAimsAtAPointOnTheWayToAFarGoal) {
+  // 80 m abeam: without a lookahead the arc through the goal is almost straight.
+  EXPECT_NEAR(purePursuitCurvature(1, -80, 0.2), -2.0 * 80 / (1 + 80 * 80), 1e-12);
+  // With 10 m: 2 sin(bearing) / 10, the same whatever the distance, and clamped.
+  const double b = std::atan2(30.0, 40.0);
+  EXPECT_NEAR(purePursuitCurvature(40, 30, 1.0, 10.0), 2.0 * std::sin(b) / 10.0, 1e-12);
+  EXPECT_NEAR(purePursuitCurvature(400, 300, 1.0, 10.0), 2.0 * std::sin(b) / 10.0, 1e-12);
+  EXPECT_NEAR(purePursuitCurvature(1, -80, 0.2, 10.0), -0.2, 1e-4);  // almost the tightest turn
+  // A goal nearer than the lookahead: the arc through it, as without.
+  EXPECT_DOUBLE_EQ(purePursuitCurvature(4, 3, 1.0, 10.0), purePursuitCurvature(4, 3, 1.0));
+  EXPECT_DOUBLE_EQ(purePursuitCurvature(-50, 1, 0.2, 10.0), 0.2);  // behind: still the tightest
+}
+
 TEST(GoalTracker, AdvancesAndMeasuresRemaining) {
   GoalTracker t;
   t.setGoals({{10, 0, 0}, {10, 10, 0}, {20, 10, 0}});

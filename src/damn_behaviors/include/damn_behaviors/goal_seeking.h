@@ -14,6 +14,7 @@ struct GoalSeekingParams {
   double arrival_radius = 2.0;   // m, a goal closer than this is reached
   double turn_width = 0.03;      // 1/m, Gaussian width of the turn votes
   double max_curvature = 0.2;    // 1/m, pure pursuit result is clamped to this
+  double lookahead = 0.0;        // m, pure pursuit aims at most this far along the line to the goal (0 = at the goal)
   double cruise_speed = 3.0;     // m/s, desired speed far from the final goal
   double approach_decel = 0.5;   // m/s^2, desired speed = sqrt(2 a d) near the final goal
   double speed_width = 0.5;      // m/s, Gaussian width of the speed votes
@@ -23,7 +24,10 @@ struct GoalSeekingParams {
 
 // Pure pursuit towards a goal at (x, y) in the vehicle frame: the arc through the goal,
 // k = 2 y / (x^2 + y^2); a goal behind the vehicle gives the tightest turn towards it.
-double purePursuitCurvature(double x, double y, double max_curvature);
+// With lookahead L > 0, a goal farther than L is aimed at through the point L along the
+// line to it: k = 2 sin(bearing) / L. Without it a far goal abeam asks for almost no turn
+// (80 m to the side: 0.025 1/m) and one just behind it for the tightest.
+double purePursuitCurvature(double x, double y, double max_curvature, double lookahead = 0.0);
 
 // While the vehicle backs up (speed below -0.1 m/s, e.g. out of a dead end: back_up.h),
 // curvature k swings the nose towards -k, so the curvature that turns it towards the goal

@@ -27,6 +27,7 @@ class GoalSeekingNodelet : public Behavior {
     readParam(pnh, "arrival_radius", &p_.arrival_radius);
     readParam(pnh, "turn_width", &p_.turn_width);
     readParam(pnh, "max_curvature", &p_.max_curvature);
+    readParam(pnh, "lookahead", &p_.lookahead);
     readParam(pnh, "cruise_speed", &p_.cruise_speed);
     readParam(pnh, "approach_decel", &p_.approach_decel);
     readParam(pnh, "speed_width", &p_.speed_width);
@@ -68,7 +69,7 @@ class GoalSeekingNodelet : public Behavior {
     }
     double gx, gy;
     toLocal(pose, goals_.tracker().current().x, goals_.tracker().current().y, &gx, &gy);
-    desired_curvature_ = towardsGoal(purePursuitCurvature(gx, gy, p_.max_curvature), vehicle_.speed());
+    desired_curvature_ = towardsGoal(purePursuitCurvature(gx, gy, p_.max_curvature, p_.lookahead), vehicle_.speed());
     gaussianVotes(turn_->values, desired_curvature_, p_.turn_width, &turn_->votes);
     desired_speed_ = std::min(p_.cruise_speed, std::sqrt(2.0 * p_.approach_decel * goals_.tracker().remaining(pose)));
     gaussianVotes(speed_->values, desired_speed_, p_.speed_width, &speed_->votes);
