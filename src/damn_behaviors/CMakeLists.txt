@@ -79,6 +79,7 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_nosetests(test/test_closed_loop.py TIMEOUT 900 DEPENDENCIES damn_behaviors_nodelets)
   catkin_add_nosetests(test/test_field_of_regard_closed_loop.py TIMEOUT 400 DEPENDENCIES damn_behaviors_nodelets)
   catkin_add_nosetests(test/test_coverage_metrics.py)
+  catkin_add_nosetests(test/test_run_claims.py)
 
   # Benchmarks: built with the tests, run by `make bench` (bench/run.sh).
   find_package(benchmark QUIET)

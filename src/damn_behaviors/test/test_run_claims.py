@@ -1,0 +1,57 @@
+"""run_claims --summarize: the claims table from saved run_batch results (the script itself,
+run as a user runs it, on result files written here)."""
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+import unittest
+
+import yaml
+
+SCRIPT = os.path.join(os.path.dirname(os.path.realpath(__file__)), '..', 'scripts', 'run_claims')
+
+
+def result(goal, collisions=0, time=None, clearance=None, rate=0.0):
+    return {'reached_goal': goal, 'collisions': collisions, 'time_to_goal': time, 'min_clearance': clearance,
+            'mean_abs_curvature_rate': rate, 'world': 'w.yaml'}
+
+
+class TestRunClaimsSummary(unittest.TestCase):
+    def setUp(self):
+        self.dir = tempfile.mkdtemp(prefix='run_claims_')
+
+    def tearDown(self):
+        shutil.rmtree(self.dir)
+
+    def write(self, sub, rows):
+        os.makedirs(os.path.join(self.dir, sub))
+        for i, r in enumerate(rows):
+            with open(os.path.join(self.dir, sub, 'result_%03d_w.yaml' % i), 'w') as f:
+                yaml.safe_dump(r, f)
+
+    def table(self, *args):
+        out = subprocess.run([sys.executable, SCRIPT, '--summarize', '--out-dir', self.dir, '--examples',
+                              '--config', os.path.join(self.dir, 'unused.yaml')] + list(args),
+                             check=True, stdout=subprocess.PIPE, universal_newlines=True).stdout
+        return {tuple(c.strip() for c in line.split('|')[1:3]): [c.strip() for c in line.split('|')[3:-1]]
+                for line in out.splitlines() if line.startswith('| damn') or line.startswith('| priority')}
+
+    def test_success_collisions_and_medians_over_the_successful_runs(self):
+        # 3 goals (one with a collision: not a success), 1 timeout; the medians ignore both.
+        self.write('damn_oa75', [result(True, 0, 30.0, 0.5, 0.01), result(True, 0, 40.0, 0.7, 0.03),
+                                 result(True, 1, 99.0, 0.0, 0.9), result(False, 0, None, 0.2, 0.5)])
+        self.write('priority_oa75', [result(True, 0, 50.0, 0.3, 0.02)])
+        rows = self.table('--generate', '4', '--modes', 'damn', 'priority', '--weights', 'oa75')
+        self.assertEqual(rows[('damn', '0.75 / 0.25')], ['2/4 (50%)', '1', '35.0', '0.60', '0.020'])
+        # Fewer results than runs expected (run_batch's wall-clock limit): the missing ones fail.
+        self.assertEqual(rows[('priority', '0.75 / 0.25')], ['1/4 (25%)', '0', '50.0', '0.30', '0.020'])
+
+    def test_no_success_prints_dashes(self):
+        self.write('damn_oa90', [result(False, 0, None, 0.2, 0.5)])
+        rows = self.table('--generate', '1', '--modes', 'damn', '--weights', 'oa90')
+        self.assertEqual(rows[('damn', '0.9 / 0.1')], ['0/1 (0%)', '0', '-', '-', '-'])
+
+
+if __name__ == '__main__':
+    unittest.main()
