@@ -49,8 +49,8 @@ goal_seeking:
   # say among the free ones (claims batch, damn_behaviors README: 66 of 72 goals, 64 with 0.03).
   turn_width: 0.1
   # m: aim at the point 10 m along the line to the goal (2 sin(bearing) / 10), not at the goal
-  # itself, whose arc is almost straight for a far goal abeam (claims batch, damn_behaviors
-  # README: 71 of 72 goals, 66 without).
+  # itself, whose arc is almost straight for a far goal abeam. Claims batch (damn_behaviors
+  # README): shorter paths (median 84 m against 92) and about twice the steering; as many goals.
   lookahead: 10.0
   cruise_speed: 3.0
   arrival_radius: 3.0
