@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <memory>
 #include <vector>
 
 #include "damn_behaviors/arc.h"
@@ -150,20 +149,21 @@ TEST(BackUp, AddsAWallAcrossTheMouthOnceBackedUpFarEnough) {
   const std::vector<double> blocked(41, 0.5), clear(41, 20.0);
   const Pose2D stuck{10.0, 5.0, M_PI / 2};  // facing +y
   const double reach = 4.5;                 // clearance zone ahead of base_link
-  const auto backedUp = [&](double distance, double t_end) {
-    auto b = std::make_unique<BackUp>(p, v);
-    b->update(0.0, blocked, clear, 0.0, 0.0, stuck, reach);
-    EXPECT_TRUE(b->update(2.0, blocked, clear, 0.0, 0.0, stuck, reach));
-    // The rear is blocked `distance` m back: the manoeuvre ends there.
-    EXPECT_FALSE(b->update(t_end, blocked, blocked, -1.0, 0.0, Pose2D{10.0, 5.0 - distance, M_PI / 2}, reach));
+  // Backing up from 2 s; at 8 s the rear is blocked `distance` m back: the manoeuvre ends there.
+  const auto backedUp = [&](double distance) {
+    BackUp b(p, v);
+    b.update(0.0, blocked, clear, 0.0, 0.0, stuck, reach);
+    EXPECT_TRUE(b.update(2.0, blocked, clear, 0.0, 0.0, stuck, reach));
+    EXPECT_FALSE(b.update(8.0, blocked, blocked, -1.0, 0.0, Pose2D{10.0, 5.0 - distance, M_PI / 2}, reach));
     return b;
   };
   std::vector<Point2> wall;
   // Not far enough back: a wall at the mouth would cut across the clearance zone.
-  backedUp(reach + 0.9, 8.0)->deadEnds(9.0, &wall);
+  backedUp(reach + 0.9).deadEnds(9.0, &wall);
+  ASSERT_FALSE(wall.empty());
   for (const Point2& q : wall) EXPECT_NEAR(q.y, 5.0 + reach + 0.5, 1e-4);  // only the one ahead
-  auto b = backedUp(reach + 1.1, 8.0);
-  b->deadEnds(9.0, &wall);
+  BackUp b = backedUp(reach + 1.1);
+  b.deadEnds(9.0, &wall);
   std::size_t at_mouth = 0;
   for (const Point2& q : wall) {
     if (std::abs(q.y - 5.0) > 1e-4) {
@@ -174,7 +174,7 @@ TEST(BackUp, AddsAWallAcrossTheMouthOnceBackedUpFarEnough) {
     EXPECT_LE(std::abs(q.x - 10.0), 0.5 * p.dead_end_width + 1e-4);
   }
   EXPECT_GT(at_mouth, 10u);
-  b->deadEnds(8.0 + p.dead_end_memory + 0.1, &wall);
+  b.deadEnds(8.0 + p.dead_end_memory + 0.1, &wall);
   EXPECT_TRUE(wall.empty());  // both forgotten
 }
 
