@@ -4,7 +4,9 @@
 // --step m of travel and replanning after each sensor update with both planners. The
 // default step, 0.3 m, is one scan of damn_sim's lidar (10 Hz) at the demo's cruise speed
 // (goal_seeking cruise_speed 3 m/s); 1.0 m is a sparser sensor (or a faster vehicle).
-// Prints a markdown table. Usage: bench_replan [--seed N] [--density F] [--step M]
+// --search-every-replan 1: D* Lite runs ComputeShortestPath even when its answer stood
+// (DStarLite::setReuseStanding(false)). Prints a markdown table.
+// Usage: bench_replan [--seed N] [--density F] [--step M] [--search-every-replan 0|1]
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -33,17 +35,61 @@ double percentile(std::vector<double> v, double p) {
   return v[i];
 }
 
+// One D* Lite planner's replans (moveStart + cellsChanged + plan, timed together) and figures.
+struct Run {
+  Run(const char* n, const CostGrid& grid) : name(n), dstar(grid) {}
+  bool replan(int robot, const std::vector<int>& changed, bool first_plan) {
+    const auto t0 = std::chrono::steady_clock::now();
+    dstar.moveStart(robot);
+    dstar.cellsChanged(changed);
+    const auto tc = std::chrono::steady_clock::now();
+    const std::size_t updates = dstar.stats().updates;
+    const bool ok = dstar.plan();
+    const auto t1 = std::chrono::steady_clock::now();
+    expansions += dstar.stats().expansions;
+    if (first_plan) {
+      first = ms(t0, t1);
+      return ok;
+    }
+    times.push_back(ms(t0, t1));
+    upd_ms.push_back(ms(t0, tc));
+    upd.push_back(static_cast<double>(updates));
+    e.push_back(static_cast<double>(dstar.stats().expansions));
+    raised.push_back(static_cast<double>(dstar.stats().raised));
+    if (dstar.stats().stood) {
+      ++stood;
+      stood_upd_ms.push_back(ms(t0, tc));
+      stood_check_ms.push_back(ms(tc, t1));
+    } else {
+      searched_e.push_back(static_cast<double>(dstar.stats().expansions));
+    }
+    return ok;
+  }
+  void check(int robot, double a_cost) {
+    const double c = dstar.costToGoal(robot);
+    if (!((c == kInf && a_cost == kInf) || std::abs(c - a_cost) <= 1e-6 * std::max(1.0, a_cost))) ++mismatches;
+  }
+  const char* name;
+  DStarLite dstar;
+  double first = 0.0;
+  std::vector<double> times, upd_ms, upd, e, raised, searched_e, stood_upd_ms, stood_check_ms;  // per replan after the first (times in ms)
+  std::uint64_t expansions = 0;
+  int mismatches = 0, stood = 0;
+};
+
 }  // namespace
 
 int main(int argc, char** argv) {
   unsigned seed = 1;
   double density = 0.10, step_m = 0.3;
+  bool search_every = false;
   for (int i = 1; i + 1 < argc; i += 2) {
     if (!std::strcmp(argv[i], "--seed")) seed = static_cast<unsigned>(std::atoi(argv[i + 1]));
     else if (!std::strcmp(argv[i], "--density")) density = std::atof(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--step")) step_m = std::atof(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--search-every-replan")) search_every = std::atoi(argv[i + 1]) != 0;
     else {
-      std::fprintf(stderr, "usage: %s [--seed N] [--density F] [--step M]\n", argv[0]);
+      std::fprintf(stderr, "usage: %s [--seed N] [--density F] [--step M] [--search-every-replan 0|1]\n", argv[0]);
       return 2;
     }
   }
@@ -78,16 +124,19 @@ int main(int argc, char** argv) {
       }
   }
   CostGrid known(n, n);  // unknown everywhere: optimistic
-  DStarLite dstar(known);
+  // D* Lite as the planners use it or, with --search-every-replan, always running
+  // ComputeShortestPath (setReuseStanding(false)): what the search itself costs.
+  Run run(search_every ? "D* Lite, searching every replan" : "D* Lite", known);
+  run.dstar.setReuseStanding(!search_every);
   AStar astar(known);
   const int goal = known.index(static_cast<int>(gx / res), static_cast<int>(gy / res));
   int robot = known.index(static_cast<int>(sx / res), static_cast<int>(sy / res));
-  dstar.reset(robot, goal);
+  run.dstar.reset(robot, goal);
 
-  std::vector<double> d_ms, a_ms, upd_ms, d_e, a_e, d_raised, d_rekeyed, d_upd;
-  std::uint64_t d_exp = 0, a_exp = 0;
-  double d_first = 0, a_first = 0, driven = 0.0;
-  int mismatches = 0, replans = 0;
+  std::vector<double> a_ms, a_e;
+  std::uint64_t a_exp = 0;
+  double a_first = 0, driven = 0.0;
+  int replans = 0;
   std::size_t changed_total = 0;
   const int sense_cells = static_cast<int>(sense / res);
   std::vector<int> changed, path;
@@ -105,37 +154,24 @@ int main(int argc, char** argv) {
         known.set(i, truth.at(i));
       }
     changed_total += changed.size();
-    auto t0 = std::chrono::steady_clock::now();
-    dstar.moveStart(robot);
-    dstar.cellsChanged(changed);
-    d_upd.push_back(static_cast<double>(dstar.stats().updates));
-    auto tc = std::chrono::steady_clock::now();
-    const bool ok = dstar.plan();
+    const bool ok = run.replan(robot, changed, replans == 0);
     auto t1 = std::chrono::steady_clock::now();
     const double a_cost = astar.search(robot, goal);
     auto t2 = std::chrono::steady_clock::now();
-    const double dc = dstar.costToGoal(robot);
-    if (!((dc == kInf && a_cost == kInf) || std::abs(dc - a_cost) <= 1e-6 * std::max(1.0, a_cost))) ++mismatches;
+    run.check(robot, a_cost);
     if (replans == 0) {
-      d_first = ms(t0, t1);
       a_first = ms(t1, t2);
     } else {
-      d_ms.push_back(ms(t0, t1));
-      upd_ms.push_back(ms(t0, tc));
       a_ms.push_back(ms(t1, t2));
+      a_e.push_back(static_cast<double>(astar.expansions()));
     }
-    d_exp += dstar.stats().expansions;
-    d_e.push_back(static_cast<double>(dstar.stats().expansions));
-    d_raised.push_back(static_cast<double>(dstar.stats().raised));
-    d_rekeyed.push_back(static_cast<double>(dstar.stats().rekeyed));
-    a_e.push_back(static_cast<double>(astar.expansions()));
     a_exp += astar.expansions();
     ++replans;
     if (!ok) {
       std::printf("goal unreachable (seed %u, density %.2f): try another seed\n", seed, density);
       return 1;
     }
-    dstar.path(&path);
+    run.dstar.path(&path);
     if (path.size() <= 1) break;
     // Along the path until step_m is driven (whole cells: 0.2 m straight, 0.28 m diagonal).
     std::size_t k = 0;
@@ -150,34 +186,24 @@ int main(int argc, char** argv) {
   const double cells = static_cast<double>(known.size());
   std::printf("grid %d x %d cells of %.1f m, obstacle density %.2f (seed %u), sensing radius %.0f m, replan every %.1f m\n", n, n,
               res, density, seed, sense, step_m);
-  std::printf("robot drove %.1f m (straight line 150 m) in %d replans; %zu cell updates; cost mismatches D* vs A*: %d\n\n", driven,
-              replans, changed_total, mismatches);
-  std::printf("median expansions per replan: D* Lite %.0f, A* %.0f (ratio %.1f)\n", percentile(d_e, 0.5), percentile(a_e, 0.5),
-              percentile(a_e, 0.5) / std::max(1.0, percentile(d_e, 0.5)));
-  {  // cost of one expansion over all replans after the first: time / expansions
-    double d_sum = 0, u_sum = 0, a_sum = 0, de = 0, ae = 0;
-    for (std::size_t i = 0; i < d_ms.size(); ++i) {
-      d_sum += d_ms[i];
-      u_sum += upd_ms[i];
-      a_sum += a_ms[i];
-      de += d_e[i + 1];
-      ae += a_e[i + 1];
-    }
-    std::printf("ns per expansion (replans after the first): D* Lite %.0f (%.0f without cellsChanged), A* %.0f\n", 1e6 * d_sum / de,
-                1e6 * (d_sum - u_sum) / de, 1e6 * a_sum / ae);
-  }
-  std::printf("D* Lite median per replan: cellsChanged %.3f ms, %.0f cells re-evaluated; of the expansions %.0f raised, %.0f re-keyed; queue %zu at the end\n",
-              percentile(upd_ms, 0.5), percentile(d_upd, 0.5), percentile(d_raised, 0.5), percentile(d_rekeyed, 0.5), dstar.queueSize());
+  std::printf("robot drove %.1f m (straight line 150 m) in %d replans; %zu cell updates; cost mismatches D* Lite vs A*: %d\n\n", driven,
+              replans, changed_total, run.mismatches);
+  std::printf("replans after the first whose answer stood (no search): %d of %d; median of those: cellsChanged %.3f ms, plan() (the check) %.3f ms\n",
+              run.stood, replans - 1, percentile(run.stood_upd_ms, 0.5), percentile(run.stood_check_ms, 0.5));
+  std::printf("median expansions per replan after the first: D* Lite %.0f (%.0f of those that searched), A* %.0f\n", percentile(run.e, 0.5),
+              percentile(run.searched_e, 0.5), percentile(a_e, 0.5));
+  std::printf("D* Lite median per replan: cellsChanged %.3f ms, %.0f cells re-evaluated, %.0f of the expansions raised; queue %zu at the end\n",
+              percentile(run.upd_ms, 0.5), percentile(run.upd, 0.5), percentile(run.raised, 0.5), run.dstar.queueSize());
   std::printf("| planner | first plan (ms) | median replan (ms) | p99 replan (ms) | total expansions | bytes / cell |\n");
   std::printf("|---|---|---|---|---|---|\n");
-  std::printf("| D* Lite | %.1f | %.3f | %.3f | %llu | %.1f |\n", d_first, percentile(d_ms, 0.5), percentile(d_ms, 0.99),
-              static_cast<unsigned long long>(d_exp), (dstar.bytes() + known.size()) / cells);
+  std::printf("| %s | %.1f | %.3f | %.3f | %llu | %.1f |\n", run.name, run.first, percentile(run.times, 0.5), percentile(run.times, 0.99),
+              static_cast<unsigned long long>(run.expansions), (run.dstar.bytes() + known.size()) / cells);
   std::printf("| A* (from scratch) | %.1f | %.3f | %.3f | %llu | %.1f |\n", a_first, percentile(a_ms, 0.5), percentile(a_ms, 0.99),
               static_cast<unsigned long long>(a_exp), (astar.bytes() + known.size()) / cells);
-  std::printf("| ratio A* / D* Lite | %.2f | %.1f | %.1f | %.1f | |\n\n", a_first / d_first, percentile(a_ms, 0.5) / percentile(d_ms, 0.5),
-              percentile(a_ms, 0.99) / percentile(d_ms, 0.99), static_cast<double>(a_exp) / static_cast<double>(d_exp));
-  const bool pass = percentile(a_ms, 0.5) >= 10 * percentile(d_ms, 0.5) && d_first <= 300 &&
-                    (dstar.bytes() + known.size()) / cells <= 100 && mismatches == 0;
+  std::printf("| ratio A* / D* Lite | %.2f | %.1f | %.1f | %.1f | |\n\n", a_first / run.first, percentile(a_ms, 0.5) / percentile(run.times, 0.5),
+              percentile(a_ms, 0.99) / percentile(run.times, 0.99), static_cast<double>(a_exp) / static_cast<double>(run.expansions));
+  const bool pass = percentile(a_ms, 0.5) >= 10 * percentile(run.times, 0.5) && run.first <= 300 &&
+                    (run.dstar.bytes() + known.size()) / cells <= 100 && run.mismatches == 0;
   std::printf("targets (D* Lite >= 10x faster in median, first plan <= 300 ms, <= 100 bytes/cell, costs equal): %s\n",
               pass ? "met" : "NOT met");
   return 0;

@@ -7,9 +7,12 @@ here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../../.." && pwd)
 bin="${BENCH_BIN:-$root/devel/lib/damn_planners}"
 echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2- | sed 's/^ //')"
-for step in 0.3 1.0; do
-  for seed in 1 2 3; do
-    echo "--- $bin/bench_replan --seed $seed --step $step"
-    "$bin/bench_replan" --seed "$seed" --step "$step"
+# D* Lite as used, then searching every replan (what the search alone costs).
+for every in 0 1; do
+  for step in 0.3 1.0; do
+    for seed in 1 2 3; do
+      echo "--- $bin/bench_replan --seed $seed --step $step --search-every-replan $every"
+      "$bin/bench_replan" --seed "$seed" --step "$step" --search-every-replan "$every"
+    done
   done
 done

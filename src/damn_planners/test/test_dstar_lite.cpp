@@ -54,10 +54,11 @@ int checkAgainstDijkstra(const CostGrid& grid, const DStarLite& planner, const s
   return checked;
 }
 
-class RandomGrids : public ::testing::TestWithParam<int> {};
-
-TEST_P(RandomGrids, MatchesDijkstraAfterEveryUpdateBatch) {
-  const int seed = GetParam();
+// A random grid and 25 update batches; after each plan() the planner must match Dijkstra.
+// only_dearer: every change raises a cost (as a robot that only adds obstacles), and half
+// the plans have no targets, so plan() may find its answer standing (stats().stood); the
+// number of such plans is returned.
+int randomReplans(int seed, bool only_dearer) {
   std::mt19937 rng(static_cast<unsigned>(seed));
   const int w = std::uniform_int_distribution<int>(8, 40)(rng), h = std::uniform_int_distribution<int>(8, 40)(rng);
   CostGridParams params;
@@ -73,17 +74,21 @@ TEST_P(RandomGrids, MatchesDijkstraAfterEveryUpdateBatch) {
   AStar astar(grid);
   planner.reset(start, goal);
   std::vector<int> targets;
+  int stood = 0;
   for (int batch = 0; batch < 25; ++batch) {
-    const std::string where = "seed " + std::to_string(seed) + " batch " + std::to_string(batch);
+    const std::string where = "seed " + std::to_string(seed) + (only_dearer ? " only dearer" : "") + " batch " + std::to_string(batch);
     targets.clear();
-    for (int i = 0; i < 4; ++i) targets.push_back(cell(rng));
+    if (!only_dearer || batch % 2 == 0)
+      for (int i = 0; i < 4; ++i) targets.push_back(cell(rng));
     planner.setTargets(targets);
     planner.plan();
-    ASSERT_EQ(planner.checkInvariants(), "") << where;
+    if (planner.stats().stood) ++stood;
+    EXPECT_TRUE(!planner.stats().stood || planner.stats().expansions == 0) << where;
+    EXPECT_EQ(planner.checkInvariants(), "") << where;
     checkAgainstDijkstra(grid, planner, targets, where);
     // A* from scratch finds the same cost.
     EXPECT_PRED2(same, astar.search(planner.start(), goal), planner.costToGoal(planner.start())) << where << " A*";
-    if (testing::Test::HasFailure()) return;
+    if (testing::Test::HasFailure()) return stood;
     // The robot moves a few cells along the path (or jumps somewhere if there is none).
     std::vector<int> path;
     if (planner.path(&path) && path.size() > 1) {
@@ -92,7 +97,7 @@ TEST_P(RandomGrids, MatchesDijkstraAfterEveryUpdateBatch) {
       start = cell(rng);
     }
     planner.moveStart(start);
-    // A batch of changes: costs up and down, near the robot and anywhere, sometimes none.
+    // A batch of changes: costs up and down (or only up), near the robot and anywhere, sometimes none.
     std::vector<int> changed;
     const int n = batch % 5 == 4 ? 0 : std::uniform_int_distribution<int>(1, 20)(rng);
     for (int i = 0; i < n; ++i) {
@@ -102,12 +107,28 @@ TEST_P(RandomGrids, MatchesDijkstraAfterEveryUpdateBatch) {
         const int y = grid.cellY(start) + std::uniform_int_distribution<int>(-3, 3)(rng);
         if (grid.inside(x, y)) c = grid.index(x, y);
       }
-      grid.set(c, randomCost(rng, 0.35, 0.3, 0.1));
+      const Cost to = randomCost(rng, 0.35, 0.3, 0.1);
+      if (only_dearer && !(grid.multiplier(to) > grid.multiplier(grid.at(c)))) continue;
+      grid.set(c, to);
       changed.push_back(c);
     }
     planner.cellsChanged(changed);
-    ASSERT_EQ(planner.checkInvariants(), "") << where << " after cellsChanged";
+    EXPECT_EQ(planner.checkInvariants(), "") << where << " after cellsChanged";
+    if (testing::Test::HasFailure()) return stood;
   }
+  return stood;
+}
+
+class RandomGrids : public ::testing::TestWithParam<int> {};
+
+TEST_P(RandomGrids, MatchesDijkstraAfterEveryUpdateBatch) { randomReplans(GetParam(), false); }
+
+// Costs that only rise: answers that stood are checked like searched ones, and they occur.
+TEST(RandomGridsOnlyDearer, MatchesDijkstraAndOftenNeedsNoSearch) {
+  int stood = 0, plans = 0;
+  for (int seed = 0; seed < 300 && !testing::Test::HasFailure(); ++seed, plans += 25) stood += randomReplans(seed, true);
+  RecordProperty("plans_stood", std::to_string(stood) + " of " + std::to_string(plans));
+  EXPECT_GT(stood, plans / 10) << stood << " of " << plans << " plans stood";
 }
 
 INSTANTIATE_TEST_SUITE_P(Seeds, RandomGrids, ::testing::Range(0, 500));
@@ -143,6 +164,57 @@ TEST(DStarLite, ReplanningExpandsFarLessThanTheFirstPlan) {
   planner.cellsChanged({grid.index(180, 10)});
   ASSERT_TRUE(planner.plan());
   EXPECT_LT(planner.stats().expansions, 50u);
+}
+
+// plan() searches nothing while the answer stands, and searches again when a change can
+// touch it: an obstacle on the path, or any cost that fell (a cheaper way elsewhere).
+TEST(DStarLite, SearchesOnlyWhenTheAnswerCanHaveChanged) {
+  CostGrid grid(60, 40, {}, kFree);
+  for (int y = 0; y < 35; ++y) grid.set(grid.index(30, y), kLethal);  // a wall with a gap at the top
+  const int goal = grid.index(55, 5);
+  DStarLite planner(grid);
+  planner.reset(grid.index(5, 5), goal);
+  ASSERT_TRUE(planner.plan());
+  EXPECT_FALSE(planner.stats().stood);
+  const auto expectDijkstra = [&](const std::string& where) {
+    const auto d = dijkstra(grid, goal);
+    EXPECT_PRED2(same, planner.costToGoal(planner.start()), d[static_cast<std::size_t>(planner.start())]) << where;
+    std::vector<int> path;
+    ASSERT_TRUE(planner.path(&path)) << where;
+    for (const int c : path) EXPECT_PRED2(same, planner.costToGoal(c), d[static_cast<std::size_t>(c)]) << where << " cell " << c;
+  };
+  std::vector<int> path;
+  ASSERT_TRUE(planner.path(&path));
+  planner.moveStart(path[3]);
+  // An obstacle far from the path: nothing to search.
+  grid.set(grid.index(10, 30), kLethal);
+  planner.cellsChanged({grid.index(10, 30)});
+  ASSERT_TRUE(planner.plan());
+  EXPECT_TRUE(planner.stats().stood);
+  EXPECT_EQ(planner.stats().expansions, 0u);
+  expectDijkstra("off the path");
+  // The gap's lower half closes, under the path: a search, for a dearer way.
+  const double open_cost = planner.costToGoal(planner.start());
+  std::vector<int> closed;
+  for (int y = 35; y < 38; ++y) {
+    grid.set(grid.index(30, y), kLethal);
+    closed.push_back(grid.index(30, y));
+  }
+  planner.cellsChanged(closed);
+  ASSERT_TRUE(planner.plan());
+  EXPECT_GT(planner.costToGoal(planner.start()), open_cost);
+  EXPECT_FALSE(planner.stats().stood);
+  EXPECT_GT(planner.stats().expansions, 0u);
+  expectDijkstra("through the rest of the gap");
+  // A gap opens low in the wall, a shorter way; the old path is untouched and consistent,
+  // but a cost fell: a search, which finds the shorter way.
+  const double before = planner.costToGoal(planner.start());
+  for (int y = 3; y < 8; ++y) grid.set(grid.index(30, y), kFree);
+  planner.cellsChanged({grid.index(30, 3), grid.index(30, 4), grid.index(30, 5), grid.index(30, 6), grid.index(30, 7)});
+  ASSERT_TRUE(planner.plan());
+  EXPECT_FALSE(planner.stats().stood);
+  EXPECT_LT(planner.costToGoal(planner.start()), before - 10);
+  expectDijkstra("after a cost fell");
 }
 
 TEST(DStarLite, UnreachableGoalAndRecovery) {

@@ -9,7 +9,9 @@
 //     rhs only where such an edge can change it (Fig. 4).
 //   - plan(): ComputeShortestPath until the start and every target cell (setTargets: e.g.
 //     the cells the behavior will query) have exact costs; only as much of the grid as
-//     that needs is expanded.
+//     that needs is expanded. No search at all while the answer stands: if no cost fell
+//     since the last search, a cell that was exact then and whose path (parent directions)
+//     still reaches the goal through consistent vertices is exact now (standsStill()).
 // Flat per-cell arrays (g and rhs side by side, the direction rhs came through, the heap
 // position, the planner's own copy of the cell costs) and an IndexedHeap.
 // Costs are in cells (multiply by the resolution for metres). Plain C++, no ROS types.
@@ -28,6 +30,7 @@ struct PlanStats {
   std::uint64_t raised = 0;      // of which underconsistent (g raised to infinity)
   std::uint64_t rekeyed = 0;     // of which only re-queued with their current key (k_m shift)
   std::uint64_t updates = 0;     // vertices re-evaluated by cellsChanged() since the last plan()
+  bool stood = false;            // the last plan() searched nothing: the start's and targets' costs stood
 };
 
 class DStarLite {
@@ -49,6 +52,9 @@ class DStarLite {
   void setTargets(const std::vector<int>& cells);
   // ComputeShortestPath. Returns true if the goal is reachable from the start.
   bool plan();
+  // On (the default), plan() returns without a search when the start's and the targets'
+  // costs stood (see standsStill()); off, it always runs ComputeShortestPath (comparisons).
+  void setReuseStanding(bool on) { reuse_standing_ = on; }
 
   bool initialized() const { return goal_ >= 0; }
   int start() const { return start_; }
@@ -100,6 +106,14 @@ class DStarLite {
   bool satisfied(int s, int x, int y) const;
   bool needsWork();
   void shiftKeys();
+  // Is cell c's g still exact without a search? Costs only rose since the last search (so no
+  // cost-to-goal fell), c was exact at its end (consistent, its key then not above the top
+  // key then) and its g is unchanged (a g changes only in a search, or to infinity), and it
+  // still has a path of that cost: its parent directions reach the goal through consistent
+  // vertices. Then g*(c) <= g(c) (a path) = g*(c) then <= g*(c) now. Verified vertices are
+  // marked (kTouched) in walk_; the caller clears them.
+  bool standsStill(int c);
+  bool allStandStill();
 
   const CostGrid& grid_;
   const int w_;
@@ -113,6 +127,13 @@ class DStarLite {
   std::size_t next_target_ = 0;
   int start_ = -1, goal_ = -1, last_ = -1, sx_ = 0, sy_ = 0;
   double km_ = 0.0;
+  // The end of the last search: the start (cell x, y), k_m and the top key; and whether every
+  // cost change since then was a rise (standsStill()).
+  int searched_sx_ = 0, searched_sy_ = 0;
+  double searched_km_ = 0.0;
+  Key searched_top_{kInf, kInf};
+  bool only_dearer_ = false, reuse_standing_ = true;
+  std::vector<int> walk_;
   PlanStats stats_;
   std::uint64_t total_expansions_ = 0;
 };

@@ -25,6 +25,7 @@ void DStarLite::reset(int start, int goal) {
   goal_ = goal;
   km_ = 0.0;
   next_target_ = 0;
+  only_dearer_ = false;
   node_[static_cast<std::size_t>(goal)].rhs = 0.0;
   open_.push(goal, calculateKey(goal, grid_.cellX(goal), grid_.cellY(goal)));
   stats_ = {};
@@ -105,6 +106,7 @@ void DStarLite::cellsChanged(const std::vector<int>& cells) {
     const std::size_t ci = static_cast<std::size_t>(c);
     const Cost old_c = change.second, new_c = cells_[ci];
     const bool cheaper = grid_.multiplier(new_c) < grid_.multiplier(old_c);
+    if (cheaper) only_dearer_ = false;
     const bool toggles = (old_c == kLethal) != (new_c == kLethal);
     // The changed edge u -> v (direction dir): re-evaluate u if its rhs came through it
     // (it may be dearer), else lower u's rhs if the edge got cheaper. Edge costs are > 0,
@@ -228,12 +230,50 @@ inline bool DStarLite::needsWork() {
   return false;
 }
 
+bool DStarLite::standsStill(int c) {
+  const std::size_t ci = static_cast<std::size_t>(c);
+  const Node& n = node_[ci];
+  if (n.g == kInf || n.g != n.rhs) return false;
+  const Key then{n.g + grid_.heuristic(searched_sx_, searched_sy_, grid_.cellX(c), grid_.cellY(c)) + searched_km_, n.g};
+  if (searched_top_ < then) return false;
+  const std::size_t first = walk_.size();
+  for (int v = c, steps = 0;; v += grid_.offset(parent_[static_cast<std::size_t>(v)] & kDirMask)) {
+    const std::size_t vi = static_cast<std::size_t>(v);
+    if (parent_[vi] & kTouched) break;  // verified by an earlier walk
+    const Node& nv = node_[vi];
+    if (nv.g == kInf || nv.g != nv.rhs || open_.contains(v) || ++steps > grid_.size()) {
+      for (std::size_t i = first; i < walk_.size(); ++i) parent_[static_cast<std::size_t>(walk_[i])] &= ~kTouched;
+      walk_.resize(first);
+      return false;
+    }
+    parent_[vi] |= kTouched;
+    walk_.push_back(v);
+    if (v == goal_) break;
+  }
+  return true;
+}
+
+bool DStarLite::allStandStill() {
+  if (!only_dearer_ || !reuse_standing_) return false;
+  walk_.clear();
+  bool stand = standsStill(start_);
+  for (std::size_t i = 0; stand && i < targets_.size(); ++i)
+    if (cells_[static_cast<std::size_t>(targets_[i].cell)] != kLethal) stand = standsStill(targets_[i].cell);
+  for (const int v : walk_) parent_[static_cast<std::size_t>(v)] &= ~kTouched;
+  return stand;
+}
+
 bool DStarLite::plan() {
   if (!initialized()) return false;
   shiftKeys();
+  stats_.expansions = stats_.raised = stats_.rekeyed = 0;
+  stats_.stood = allStandStill();
+  if (stats_.stood) {
+    stats_.updates = 0;
+    return true;
+  }
   // What this replan expands has keys below the start's (about): the queue's hot part.
   open_.setSplit(calculateKey(start_, sx_, sy_));
-  stats_.expansions = stats_.raised = stats_.rekeyed = 0;
   const Cost* cells = cells_.data();
   for (;;) {
     next_target_ = 0;
@@ -287,6 +327,11 @@ bool DStarLite::plan() {
   }
   total_expansions_ += stats_.expansions;
   stats_.updates = 0;
+  searched_sx_ = sx_;
+  searched_sy_ = sy_;
+  searched_km_ = km_;
+  searched_top_ = open_.empty() ? Key{kInf, kInf} : open_.topKey();
+  only_dearer_ = true;
   return reachable();
 }
 
@@ -299,9 +344,10 @@ bool DStarLite::path(std::vector<int>* cells) const {
     if (steps > grid_.size()) return false;
     double best = kInf;
     int next = -1;
-    grid_.forEachEdge(cells_.data(), cur, cur % w_, cur / w_, [&](int, int n, double c) {
+    const std::uint8_t parent = parent_[static_cast<std::size_t>(cur)];
+    grid_.forEachEdge(cells_.data(), cur, cur % w_, cur / w_, [&](int d, int n, double c) {
       const double v = c + node_[static_cast<std::size_t>(n)].g;
-      if (v < best) {
+      if (v < best || (v == best && d == parent)) {  // a tie: the parent's (a path that stood is this one)
         best = v;
         next = n;
       }

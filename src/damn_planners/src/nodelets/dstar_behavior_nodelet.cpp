@@ -95,6 +95,8 @@ class DStarBehaviorNodelet : public damn_behaviors::Behavior {
     replan_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     replan_ms_max_ = std::max(replan_ms_max_, replan_ms_);
     expansions_ = planner_->stats().expansions;
+    ++plans_;
+    if (planner_->stats().stood) ++plans_stood_;
     cost_to_goal_ = grid_->resolution() * planner_->costToGoal(start);
     if (!r.any) {
       NODELET_WARN_THROTTLE(5.0, "dstar: no arc leads towards the goal (goal %s)", reachable_ ? "reachable" : "unreachable");
@@ -152,6 +154,8 @@ class DStarBehaviorNodelet : public damn_behaviors::Behavior {
     stat.addf("replan (ms)", "%.2f", replan_ms_);
     stat.addf("replan max (ms)", "%.2f", replan_ms_max_);
     stat.add("expansions in last replan", expansions_);
+    stat.addf("plans without a search (answer stood)", "%llu of %llu", static_cast<unsigned long long>(plans_stood_),
+              static_cast<unsigned long long>(plans_));
     stat.addf("cost to goal (m)", "%.1f", cost_to_goal_);
     stat.add("obstacle cells", grid_->obstacleCells());
     stat.add("changed cells (total)", changed_total_);
@@ -173,7 +177,7 @@ class DStarBehaviorNodelet : public damn_behaviors::Behavior {
   ros::Time last_costmap_;
   bool reachable_ = false;
   double replan_ms_ = 0.0, replan_ms_max_ = 0.0, cost_to_goal_ = 0.0;
-  std::uint64_t expansions_ = 0, changed_total_ = 0;
+  std::uint64_t expansions_ = 0, changed_total_ = 0, plans_ = 0, plans_stood_ = 0;
 };
 
 }  // namespace damn_planners
