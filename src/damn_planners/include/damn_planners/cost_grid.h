@@ -53,6 +53,10 @@ class CostGrid {
   int cellX(int i) const { return i % w_; }
   int cellY(int i) const { return i / w_; }
   bool inside(int x, int y) const { return x >= 0 && y >= 0 && x < w_ && y < h_; }
+  // Not on the border: all eight neighbours are inside (as unsigned, x - 1 < w - 2 is 0 < x < w - 1).
+  bool interior(int x, int y) const {
+    return static_cast<unsigned>(x - 1) < static_cast<unsigned>(w_ - 2) && static_cast<unsigned>(y - 1) < static_cast<unsigned>(h_ - 2);
+  }
 
   Cost at(int i) const { return cells_[static_cast<std::size_t>(i)]; }
   Cost at(int x, int y) const { return at(index(x, y)); }
@@ -93,7 +97,7 @@ class CostGrid {
     const Cost a = cells[i];
     if (a == kLethal) return;
     const double ha = half_[a], da = diag_half_[a];
-    const bool interior = x > 0 && y > 0 && x < w_ - 1 && y < h_ - 1;
+    const bool interior = this->interior(x, y);
     // Orthogonal neighbours first: a lethal one also blocks the two diagonals beside it.
     bool open[8];
     for (int d = 0; d < 8; d += 2) {

@@ -79,7 +79,7 @@ void DStarLite::cellsChanged(const std::vector<int>& cells) {
   }
   shiftKeys();
   open_.setSplit(calculateKey(start_, sx_, sy_));  // as in plan()
-  const int h = grid_.height(), n_cells = grid_.size();
+  const int n_cells = grid_.size();
   // All the new costs first: each edge is then tested on its final cost, and a vertex that
   // several changes touch is re-evaluated once (an obstacle appears as a block of cells).
   changes_.clear();
@@ -144,27 +144,32 @@ void DStarLite::cellsChanged(const std::vector<int>& cells) {
       }
     };
     const int x = c % w_, y = c / w_;
-    const bool interior = x > 0 && y > 0 && x < w_ - 1 && y < h - 1;
+    const bool interior = grid_.interior(x, y);
     if (interior && !cheaper) {
       // The common case, as scan() but only the parent tests: a tail's rhs came through a
       // changed edge if its parent is c or, if c's lethality toggles, for an orthogonal
       // neighbour in direction d (from c), across c's corner: d + 3 or d + 5 (from it).
-      // Bit q of kBack[toggles][d]: parent q is one of those (q >= 8: none, or marked).
-      static constexpr auto kBack = [] {
-        std::array<std::array<std::uint64_t, 8>, 2> m{};
-        for (int t = 0; t < 2; ++t)
-          for (int d = 0; d < 8; ++d)
-            m[t][d] = (1ull << ((d + 4) & 7)) | (t && !(d & 1) ? (1ull << ((d + 3) & 7)) | (1ull << ((d + 5) & 7)) : 0);
-        return m;
-      }();
+      // All eight tested at once: neighbour d's parent byte in byte d of a word, compared
+      // bytewise (a marked byte, kRecompute, never matches).
       if (node_[ci].g < kInf || toggles) {
-        const auto& back = kBack[toggles];
-        for (int d = 0; d < 8; ++d) {
-          std::uint8_t& p = parent_[static_cast<std::size_t>(c + grid_.offset(d))];
-          if (back[d] >> (p & (kDirMask | kRecompute)) & 1) {
-            touch(c + grid_.offset(d));
-            p |= kRecompute;
-          }
+        const std::uint8_t* above = &parent_[ci + static_cast<std::size_t>(w_)];  // y + 1: directions 3 2 1
+        const std::uint8_t* row = &parent_[ci];
+        const std::uint8_t* below = &parent_[ci - static_cast<std::size_t>(w_)];  // y - 1: directions 5 6 7
+        const auto b = [](std::uint8_t v, int d) { return static_cast<std::uint64_t>(v) << (8 * d); };
+        const std::uint64_t word = b(row[1], 0) | b(above[1], 1) | b(above[0], 2) | b(above[-1], 3) | b(row[-1], 4) | b(below[-1], 5) |
+                                   b(below[0], 6) | b(below[1], 7);
+        constexpr std::uint64_t kMask = 0x0101010101010101ull * (kDirMask | kRecompute), kLow = 0x7f7f7f7f7f7f7f7full;
+        const auto zeroBytes = [](std::uint64_t v) { return ~(((v & kLow) + kLow) | v | kLow); };  // 0x80 where a byte is 0
+        constexpr std::uint64_t kThrough = 0x0302010007060504ull;  // byte d: (d + 4) & 7, the parent "through c"
+        constexpr std::uint64_t kCorner3 = 0x0001000700050003ull, kCorner5 = 0x0003000100070005ull;  // even d: d + 3, d + 5
+        constexpr std::uint64_t kEven = 0x0080008000800080ull;
+        const std::uint64_t m = word & kMask;
+        std::uint64_t hit = zeroBytes(m ^ kThrough);
+        if (toggles) hit |= (zeroBytes(m ^ kCorner3) | zeroBytes(m ^ kCorner5)) & kEven;
+        for (; hit; hit &= hit - 1) {
+          const int u = c + grid_.offset(__builtin_ctzll(hit) >> 3);
+          touch(u);
+          parent_[static_cast<std::size_t>(u)] |= kRecompute;
         }
       }
     } else if (interior) {
@@ -174,8 +179,10 @@ void DStarLite::cellsChanged(const std::vector<int>& cells) {
         return grid_.inside(x + CostGrid::kDx[static_cast<std::size_t>(d)], y + CostGrid::kDy[static_cast<std::size_t>(d)]);
       });
     }
-    // c's own rhs: dearer edges cannot lower an infinite one; a new lethal cell is settled.
-    if (c != goal_ && (new_c == kLethal || cheaper || (parent_[ci] & kDirMask) != kNoParent)) {
+    // c's own rhs: dearer edges cannot lower an infinite one; a new lethal cell that a search
+    // reached is settled.
+    const bool reached = node_[ci].g < kInf || node_[ci].rhs < kInf;  // else a new lethal cell needs nothing
+    if (c != goal_ && ((new_c == kLethal && reached) || cheaper || (parent_[ci] & kDirMask) != kNoParent)) {
       touch(c);
       parent_[ci] |= kRecompute;
     }
@@ -303,7 +310,7 @@ bool DStarLite::plan() {
       } else {  // underconsistent: raise
         nu.g = kInf;
         ++stats_.raised;
-        const bool interior = ux > 0 && uy > 0 && ux < w_ - 1 && uy < grid_.height() - 1;
+        const bool interior = grid_.interior(ux, uy);
         updateVertex(u, ux, uy);
         // The neighbours whose rhs came through u (never the goal: it has no parent). A
         // parent's edge is finite: no edge costs needed to find them.
