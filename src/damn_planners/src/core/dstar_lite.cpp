@@ -1,7 +1,6 @@
 #include "damn_planners/dstar_lite.h"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 
 namespace damn_planners {
@@ -248,7 +247,8 @@ bool DStarLite::standsStill(int c) {
     const std::size_t vi = static_cast<std::size_t>(v);
     if (parent_[vi] & kTouched) break;  // verified by an earlier walk
     const Node& nv = node_[vi];
-    if (nv.g == kInf || nv.g != nv.rhs || open_.contains(v) || ++steps > grid_.size()) {
+    if (nv.g == kInf || nv.g != nv.rhs || open_.contains(v) || (v != goal_ && (parent_[vi] & kDirMask) >= kNoParent) ||
+        ++steps > grid_.size()) {
       for (std::size_t i = first; i < walk_.size(); ++i) parent_[static_cast<std::size_t>(walk_[i])] &= ~kTouched;
       walk_.resize(first);
       return false;
