@@ -167,7 +167,7 @@ TEST(DStarLite, ReplanningExpandsFarLessThanTheFirstPlan) {
 }
 
 // plan() searches nothing while the answer stands, and searches again when a change can
-// touch it: an obstacle on the path, or any cost that fell (a cheaper way elsewhere).
+// touch it: any cost that fell (a cheaper way elsewhere), or an obstacle on the path.
 TEST(DStarLite, SearchesOnlyWhenTheAnswerCanHaveChanged) {
   CostGrid grid(60, 40, {}, kFree);
   for (int y = 0; y < 35; ++y) grid.set(grid.index(30, y), kLethal);  // a wall with a gap at the top
@@ -193,28 +193,38 @@ TEST(DStarLite, SearchesOnlyWhenTheAnswerCanHaveChanged) {
   EXPECT_TRUE(planner.stats().stood);
   EXPECT_EQ(planner.stats().expansions, 0u);
   expectDijkstra("off the path");
-  // The gap's lower half closes, under the path: a search, for a dearer way.
-  const double open_cost = planner.costToGoal(planner.start());
-  std::vector<int> closed;
-  for (int y = 35; y < 38; ++y) {
-    grid.set(grid.index(30, y), kLethal);
-    closed.push_back(grid.index(30, y));
-  }
-  planner.cellsChanged(closed);
-  ASSERT_TRUE(planner.plan());
-  EXPECT_GT(planner.costToGoal(planner.start()), open_cost);
-  EXPECT_FALSE(planner.stats().stood);
-  EXPECT_GT(planner.stats().expansions, 0u);
-  expectDijkstra("through the rest of the gap");
-  // A gap opens low in the wall, a shorter way; the old path is untouched and consistent,
-  // but a cost fell: a search, which finds the shorter way.
+  ASSERT_TRUE(planner.plan());  // nothing changed: stands again
+  EXPECT_TRUE(planner.stats().stood);
+  // A gap opens low in the wall, a shorter way; the old path (over the top) is untouched and
+  // consistent, but a cost fell: a search, which finds the shorter way.
+  ASSERT_TRUE(planner.path(&path));
+  const int old_way = path[path.size() / 4];  // a cell of the old path, on the way up to the top gap
   const double before = planner.costToGoal(planner.start());
-  for (int y = 3; y < 8; ++y) grid.set(grid.index(30, y), kFree);
-  planner.cellsChanged({grid.index(30, 3), grid.index(30, 4), grid.index(30, 5), grid.index(30, 6), grid.index(30, 7)});
+  std::vector<int> gap;
+  for (int y = 3; y < 8; ++y) {
+    grid.set(grid.index(30, y), kFree);
+    gap.push_back(grid.index(30, y));
+  }
+  planner.cellsChanged(gap);
   ASSERT_TRUE(planner.plan());
   EXPECT_FALSE(planner.stats().stood);
   EXPECT_LT(planner.costToGoal(planner.start()), before - 10);
   expectDijkstra("after a cost fell");
+  // On the old way, whose cells that search need not have updated: checked, not trusted.
+  planner.moveStart(old_way);
+  ASSERT_TRUE(planner.plan());
+  expectDijkstra("back on the old way");
+  // The low gap closes again, under the path from there: a search, for a dearer way.
+  planner.moveStart(grid.index(20, 5));
+  ASSERT_TRUE(planner.plan());
+  const double low = planner.costToGoal(planner.start());
+  for (const int c : gap) grid.set(c, kLethal);
+  planner.cellsChanged(gap);
+  ASSERT_TRUE(planner.plan());
+  EXPECT_FALSE(planner.stats().stood);
+  EXPECT_GT(planner.stats().expansions, 0u);
+  EXPECT_GT(planner.costToGoal(planner.start()), low);
+  expectDijkstra("the gap closed");
 }
 
 TEST(DStarLite, UnreachableGoalAndRecovery) {

@@ -114,6 +114,7 @@ class DStarLite {
   // marked (kTouched) in walk_; the caller clears them.
   bool standsStill(int c);
   bool allStandStill();
+  void forgetPath();
 
   const CostGrid& grid_;
   const int w_;
@@ -134,6 +135,12 @@ class DStarLite {
   Key searched_top_{kInf, kInf};
   bool only_dearer_ = false, reuse_standing_ = true;
   std::vector<int> walk_;
+  // The start's path when it last stood (on_path_: 1 on its cells), and whether a search or
+  // cellsChanged() may have changed a vertex on it since: while not, a start on it stands
+  // without a walk.
+  std::vector<int> path_;
+  std::vector<std::uint8_t> on_path_;
+  bool path_changed_ = true;
   PlanStats stats_;
   std::uint64_t total_expansions_ = 0;
 };

@@ -9,6 +9,7 @@ DStarLite::DStarLite(const CostGrid& grid) : grid_(grid), w_(grid.width()) {
   const std::size_t n = static_cast<std::size_t>(grid.size());
   node_.assign(n, {kInf, kInf});
   parent_.assign(n, kNoParent);
+  on_path_.assign(n, 0);
   cells_ = grid.cells();
   open_.resize(grid.size());
 }
@@ -25,6 +26,7 @@ void DStarLite::reset(int start, int goal) {
   km_ = 0.0;
   next_target_ = 0;
   only_dearer_ = false;
+  forgetPath();
   node_[static_cast<std::size_t>(goal)].rhs = 0.0;
   open_.push(goal, calculateKey(goal, grid_.cellX(goal), grid_.cellY(goal)));
   stats_ = {};
@@ -95,6 +97,7 @@ void DStarLite::cellsChanged(const std::vector<int>& cells) {
     std::uint8_t& p = parent_[static_cast<std::size_t>(u)];
     if (p & kTouched) return;
     p |= kTouched;
+    if (on_path_[static_cast<std::size_t>(u)]) path_changed_ = true;
     touched_.push_back({u, node_[static_cast<std::size_t>(u)].rhs});
   };
   for (const auto& change : changes_) {
@@ -245,7 +248,7 @@ bool DStarLite::standsStill(int c) {
   const std::size_t first = walk_.size();
   for (int v = c, steps = 0;; v += grid_.offset(parent_[static_cast<std::size_t>(v)] & kDirMask)) {
     const std::size_t vi = static_cast<std::size_t>(v);
-    if (parent_[vi] & kTouched) break;  // verified by an earlier walk
+    if (parent_[vi] & kTouched || (!path_changed_ && on_path_[vi])) break;  // verified by an earlier walk
     const Node& nv = node_[vi];
     if (nv.g == kInf || nv.g != nv.rhs || open_.contains(v) || (v != goal_ && (parent_[vi] & kDirMask) >= kNoParent) ||
         ++steps > grid_.size()) {
@@ -260,10 +263,27 @@ bool DStarLite::standsStill(int c) {
   return true;
 }
 
+void DStarLite::forgetPath() {
+  for (const int v : path_) on_path_[static_cast<std::size_t>(v)] = 0;
+  path_.clear();
+  path_changed_ = true;
+}
+
 bool DStarLite::allStandStill() {
   if (!only_dearer_ || !reuse_standing_) return false;
   walk_.clear();
-  bool stand = standsStill(start_);
+  // A start on the path that last stood, none of whose vertices changed since, stands (its
+  // path is a part of that one). Else its own check, whose path is remembered if it stands.
+  bool stand = !path_changed_ && on_path_[static_cast<std::size_t>(start_)];
+  if (!stand) {
+    forgetPath();
+    stand = standsStill(start_);
+    if (stand) {
+      path_.assign(walk_.begin(), walk_.end());
+      for (const int v : path_) on_path_[static_cast<std::size_t>(v)] = 1;
+      path_changed_ = false;
+    }
+  }
   for (std::size_t i = 0; stand && i < targets_.size(); ++i)
     if (cells_[static_cast<std::size_t>(targets_[i].cell)] != kLethal) stand = standsStill(targets_[i].cell);
   for (const int v : walk_) parent_[static_cast<std::size_t>(v)] &= ~kTouched;
@@ -279,6 +299,7 @@ bool DStarLite::plan() {
     stats_.updates = 0;
     return true;
   }
+  forgetPath();  // a search may change it
   // What this replan expands has keys below the start's (about): the queue's hot part.
   open_.setSplit(calculateKey(start_, sx_, sy_));
   const Cost* cells = cells_.data();
@@ -367,7 +388,7 @@ bool DStarLite::path(std::vector<int>* cells) const {
 }
 
 std::size_t DStarLite::bytes() const {
-  return node_.capacity() * sizeof(Node) + parent_.capacity() + cells_.capacity() * sizeof(Cost) + open_.bytes() +
+  return node_.capacity() * sizeof(Node) + parent_.capacity() + on_path_.capacity() + cells_.capacity() * sizeof(Cost) + open_.bytes() +
          targets_.capacity() * sizeof(Target) + changes_.capacity() * sizeof(changes_[0]) + touched_.capacity() * sizeof(Touched);
 }
 
