@@ -261,7 +261,8 @@ bool DStarLite::standsStill(int c) {
     const std::size_t vi = static_cast<std::size_t>(v);
     if (parent_[vi] & kTouched || (!path_changed_ && on_path_[vi])) break;  // verified by an earlier walk
     const Node& nv = node_[vi];
-    if (nv.g == kInf || nv.g != nv.rhs || open_.contains(v) || (v != goal_ && (parent_[vi] & kDirMask) >= kNoParent) ||
+    // Consistent (g == rhs) means not queued: checkInvariants() holds that.
+    if (nv.g == kInf || nv.g != nv.rhs || (v != goal_ && (parent_[vi] & kDirMask) >= kNoParent) ||
         ++steps > grid_.size()) {
       for (std::size_t i = first; i < walk_.size(); ++i) parent_[static_cast<std::size_t>(walk_[i])] &= ~kTouched;
       walk_.resize(first);
