@@ -192,8 +192,10 @@ class FieldOfRegardNodelet : public nodelet::Nodelet {
     s.chosen_footprint.points.clear();
     for (const Point2& v : core_->footprintInOdom(r.pan, r.tilt)) s.chosen_footprint.points.push_back(toPoint32(v));
     s.behaviors.clear();
-    for (const FieldOfRegardBehaviorStatus& b : core_->behaviors())
+    for (const FieldOfRegardBehaviorStatus& b : core_->behaviors()) {
       s.behaviors.push_back(toMsg(b, b.votes, b.rejectedTotal()));
+      s.behaviors.back().accepted = static_cast<uint32_t>(b.accepted_ground + b.accepted_direct);
+    }
     if (!r.valid) NODELET_WARN_THROTTLE(5.0, "field-of-regard arbiter has no valid command: %s", r.reason.c_str());
     state_pub_.publish(s);
     command_.header.stamp = now;
