@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 #include "damn_behaviors/arc_voter.h"
 #include "damn_behaviors/behavior.h"
@@ -34,6 +35,9 @@ class ObstacleAvoidanceNodelet : public Behavior {
     sources_.configure(pnh, "odom_frame", "odom");
     readParam(pnh, "geofence", &use_fence_);
     readParam(pnh, "vote_on_input", &vote_on_input_);
+    readParam(pnh, "max_input_age", &max_input_age_);
+    if (!std::isfinite(max_input_age_) || max_input_age_ < 0.0)
+      failParam("max_input_age", "must be finite and >= 0 s (0 = no limit)");
     if (use_fence_) fence_.configure(nh, pnh, reporter());
 
     drive_ = damn_common::readDriveModel(pnh);
@@ -58,6 +62,18 @@ class ObstacleAvoidanceNodelet : public Behavior {
 
   bool vote(const ros::Time& now) override {
     if (last_cloud_.isZero() || !vehicle_.hasOdometry()) return false;
+    const double input_age = (now - last_cloud_).toSec();
+    if (max_input_age_ > 0.0 && input_age > max_input_age_) {
+      // Its sensors are gone (a dead driver, a cut cable, a camera without its pan/tilt pose):
+      // voting on the memory alone would drive into what nobody looks at. Silence instead makes
+      // the arbiters, for which it is required and safety, stop the vehicle.
+      ++stale_cycles_;
+      NODELET_WARN_THROTTLE(2.0,
+                            "obstacle_avoidance: no usable cloud or scan for %.1f s (~max_input_age %.1f s): "
+                            "not voting, so the arbiters stop the vehicle (%llu cycles so far)",
+                            input_age, max_input_age_, static_cast<unsigned long long>(stale_cycles_));
+      return false;
+    }
     const Pose2D& pose = vehicle_.pose();
     memory_->prune(now.toSec(), pose.x, pose.y);
     memory_->points(&odom_points_);
@@ -93,6 +109,7 @@ class ObstacleAvoidanceNodelet : public Behavior {
     stat.add("back-up manoeuvres", voter_->manoeuvres());
     stat.addf("cloud processing mean (ms)", "%.2f", 1e-3 * sources_.stats().meanUs());  // clouds and scans
     stat.add("clouds processed", sources_.messages());
+    stat.add("cycles not voted: input older than max_input_age", stale_cycles_);
     sources_.diagnose(stat);
     sources_.stats().reset();
   }
@@ -115,6 +132,9 @@ class ObstacleAvoidanceNodelet : public Behavior {
   bool vote_on_input_ = true;
   FenceInput fence_;  // ~polygon, ~spacing, ~map_frame, `geofence` (fence_input.h)
   ros::Time last_cloud_;
+  // ~max_input_age: s of sim time; with no usable cloud or scan for longer, no votes (0 = no limit).
+  double max_input_age_ = 1.0;
+  std::uint64_t stale_cycles_ = 0;
   std::size_t last_obstacles_ = 0;
   std::vector<Point2f> odom_points_, base_points_;
   double eval_ms_ = 0.0;
