@@ -45,6 +45,12 @@ class TestOracle(unittest.TestCase):
         with open(path, 'w') as f:
             yaml.safe_dump(cache, f)
         self.assertEqual(oracle.check_all([self.wide], self.dir)[self.wide]['seconds'], -1.0)
+        # A copy of a world (a generated world in each mode's folder) is the same world once.
+        copy = os.path.join(self.dir, 'copy_of_wide.yaml')
+        shutil.copy(self.wide, copy)
+        both = oracle.check_all([self.wide, copy, self.narrow], self.dir)
+        self.assertEqual(len(both), 3)
+        self.assertEqual(len(oracle.distinct(both)), 2)
         # Other options are another answer: a 0.6 m margin makes the wide gap too narrow too.
         self.assertFalse(oracle.check_all([self.wide], self.dir, ['--margin', '0.6'])[self.wide]['feasible'])
         rows = [{'world': self.wide, 'reached_goal': True, 'collisions': 0, 'time_to_goal': 2 * wide['path_length'] / 3},

@@ -73,6 +73,12 @@ def check_all(worlds, out, args=()):
     return answers
 
 
+def distinct(answers):
+    """The answers of check_all once per world content (the modes' copies of a generated world
+    share one answer)."""
+    return list({id(a): a for a in answers.values()}.values())
+
+
 def read(folders, args=()):
     """{world file name: answer} from the oracle.yaml of result folders (for --summarize), the
     answers given with these oracle options."""
