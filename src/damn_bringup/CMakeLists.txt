@@ -21,11 +21,14 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/move_base_action.test)
   # The joystick at full stick towards a wall: obstacle avoidance keeps the vehicle off it.
   add_rostest(test/teleop_joy.test)
-  # cross_country.launch in the cul-de-sac (paper Figure 6), about a minute per planner.
   # Each part of the driver killed in turn in closed loop: stop, respawn, drive on, goal.
   add_rostest(test/supervision.test)
+  # The same with the D* Lite planner, and with the field of regard (arbiter, behavior, pan/tilt unit).
+  add_rostest(test/supervision_planner.test)
+  add_rostest(test/supervision_field_of_regard.test)
   # scripts/nodelet_watchdog restarts a loader with nothing loaded, and only that one.
   add_rostest(test/nodelet_watchdog.test)
   catkin_add_nosetests(test/test_diff_drive.py TIMEOUT 900)
+  # cross_country.launch in the cul-de-sac (paper Figure 6), about a minute per planner.
   catkin_add_nosetests(test/test_cross_country.py)
 endif()

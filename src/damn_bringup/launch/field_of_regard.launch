@@ -13,6 +13,7 @@
   <arg name="result" default="" doc="scenario result YAML ('' = log only)"/>
   <arg name="coverage_log" default="" doc="mapped-area time series YAML ('' = log only)"/>
   <arg name="timeout" default="90" doc="s of sim time"/>
+  <arg name="runner" default="true" doc="start the scenario runner, which writes the result and ends the launch (false: something else observes the run, e.g. a rostest)"/>
   <arg name="real_time_factor" default="3.0" doc="sim speed; 0 = as fast as possible"/>
   <arg name="seed" default="-1" doc="sensor noise seed; -1 = the world's seed"/>
   <arg name="fixed_pan" default="0.0" doc="rad, the fixed camera (field_of_regard:=false)"/>
@@ -28,6 +29,7 @@
     <arg name="world" value="$(arg world)"/>
     <arg name="result" value="$(arg result)"/>
     <arg name="timeout" value="$(arg timeout)"/>
+    <arg name="runner" value="$(arg runner)"/>
     <arg name="real_time_factor" value="$(arg real_time_factor)"/>
     <arg name="seed" value="$(arg seed)"/>
     <arg name="lidar" value="false"/>
