@@ -298,23 +298,18 @@ class SupervisionTest(unittest.TestCase):
                     back = self.seen(p, True, gone)[0]
             else:
                 # Its accepted count grows at its own rate: silent for two periods = gone.
-                grew = self.accepted.setdefault((p['state'], p['behavior']), [])
-                silence = 2.0 * own_period + cycle
+                times, silence = self.accepted.setdefault((p['state'], p['behavior']), []), 2.0 * own_period + cycle
+                what = "the %s's accepted votes in %s" % (p['behavior'], p['state'])
                 bound = own_period + cycle + SLACK
-                self.wait_for(lambda: self.silence_after(grew, t0, silence)[1] is not None, 120,
-                              "the %s's accepted votes in %s stopping after its kill, then growing again" % (
-                                  p['behavior'], p['state']))
-                with self.cv:
-                    last, back = self.silence_after(grew, t0, silence)
-                gone = max(last, t0)
         else:
             # A dead part publishes nothing more: at most what was in flight at the kill.
+            times, silence, what = self.messages[p['topic']], SILENCE, p['topic']
             bound = SILENCE + SLACK
-            times = self.messages[p['topic']]
-            self.wait_for(lambda: self.silence_after(times, t0)[1] is not None, 120,
-                          '%s silent after killing the %s, then flowing again' % (p['topic'], name))
+        if p['expect'] == 'silent' or p.get('gone') == 'silent':
+            self.wait_for(lambda: self.silence_after(times, t0, silence)[1] is not None, 120,
+                          '%s stopping after killing the %s, then coming again' % (what, name))
             with self.cv:
-                last, back = self.silence_after(times, t0)
+                last, back = self.silence_after(times, t0, silence)
             gone = max(last, t0)
         with self.cv:
             stopped = any(abs(v) < STOPPED for t, _, _, v in self.odom if t0 <= t <= back)
