@@ -41,6 +41,8 @@ REQUIRED = {
 # Further start-ups whose reads are added, for parameters read only in some configurations.
 VARIANTS = {
     'damn_behaviors/ObstacleAvoidance': [{'geofence': True}],  # ~polygon, ~spacing, ~map_frame
+    # a coupled arbiter: ~<axis>/min, ...
+    'damn_arbiter/Arbiter': [{'axes': ['turn', 'speed'], 'space': 'drive', 'behaviors': {'a': {'weight': 1.0}}}],
 }
 COMMON_SECTION = 'Common parameters'
 COMMON_APPLIES_TO = ('damn_behaviors', 'damn_planners')

@@ -79,7 +79,8 @@ install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
   catkin_add_gtest(test_core
-    test/test_fusion.cpp test/test_peak.cpp test/test_resample.cpp test/test_arbiter_core.cpp test/test_command_gate.cpp)
+    test/test_fusion.cpp test/test_peak.cpp test/test_resample.cpp test/test_arbiter_core.cpp test/test_command_gate.cpp
+    test/test_coupled_arbiter.cpp)
   target_link_libraries(test_core damn_arbiter_core gtest_main)
   catkin_add_gtest(test_field_of_regard test/test_field_of_regard.cpp)
   target_link_libraries(test_field_of_regard damn_arbiter_core gtest_main)
@@ -91,6 +92,7 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_nosetests(test/test_weight_sets.py)
 
   add_rostest(test/arbiter.test)
+  add_rostest(test/coupled.test)
   add_rostest(test/bad_config.test)
   add_rostest(test/coalesce.test)
   add_rostest(test/field_of_regard.test)

@@ -77,7 +77,7 @@ install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
   catkin_add_gtest(test_behaviors_core
-    test/test_arc_evaluator.cpp test/test_votes.cpp test/test_goal_seeking.cpp test/test_obstacle_memory.cpp test/test_ground_filter.cpp test/test_unit_resampling.cpp
+    test/test_arc_evaluator.cpp test/test_votes.cpp test/test_coupled_votes.cpp test/test_goal_seeking.cpp test/test_obstacle_memory.cpp test/test_ground_filter.cpp test/test_unit_resampling.cpp
     test/test_field_of_regard_votes.cpp test/test_frontier_arc.cpp test/test_back_up.cpp test/test_ground_watch.cpp
     test/test_scan_geometry.cpp)
   target_link_libraries(test_behaviors_core damn_behaviors_core ${damn_mapping_LIBRARIES} gtest_main)

@@ -13,6 +13,8 @@ add_message_files(FILES
   GroundVotes.msg
   PanTiltVotes.msg
   FieldOfRegardState.msg
+  VoteAxis.msg
+  VoteGrid.msg
 )
 add_service_files(FILES SetWeights.srv)
 generate_messages(DEPENDENCIES geometry_msgs std_msgs)

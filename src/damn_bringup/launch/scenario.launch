@@ -26,6 +26,7 @@
   <arg name="respawn_delay" default="1.0" doc="s (wall) before a dead manager, loader or node of the driver is started again"/>
   <arg name="runner" default="true" doc="start the scenario runner, which writes the result and ends the launch (false: something else observes the run, e.g. a rostest)"/>
   <arg name="mode" default="damn" doc="arbitration mode of both arbiters: damn, priority, average"/>
+  <arg name="arbitration" default="independent" doc="driver:=damn: independent (turn and speed arbiters) or coupled (one turn x speed arbiter: behaviors_config:=config/coupled.yaml)"/>
   <arg name="weights" default="" doc="mode_manager weight set to apply at start ('' = the config's weights)"/>
   <arg name="behaviors" default="true" doc="driver:=damn: start the behaviors of launch/behaviors.launch"/>
   <arg name="goal_seeking" default="true" doc="driver:=damn: start goal seeking with the other behaviors"/>
@@ -57,6 +58,7 @@
       <arg name="manager" value="$(arg manager)"/>
       <arg name="mode" value="$(arg mode)"/>
       <arg name="respawn_delay" value="$(arg respawn_delay)"/>
+      <arg name="arbitration" value="$(arg arbitration)"/>
     </include>
     <include if="$(arg behaviors)" file="$(dirname)/behaviors.launch">
       <arg name="manager" value="$(arg behaviors_manager)"/>

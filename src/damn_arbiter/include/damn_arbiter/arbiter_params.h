@@ -1,5 +1,6 @@
 #pragma once
-// Every parameter of one 1-D arbiter, with its unit and default, validated in one place.
+// Every parameter of one arbiter (1-D, or coupled on a grid of several axes: ~axes), with its
+// unit and default, validated in one place.
 // The nodelet reads them from the private namespace (~min, ~behaviors/<name>/weight, ...);
 // see damn_arbiter/README.md for the ROS names.
 #include <string>
@@ -30,6 +31,16 @@ inline double effectiveMaxLifetime(double max_lifetime, double vote_timeout) {
 // and >= 0; "behaviors[/name/weight]: why" or "".
 std::string checkBehaviors(const std::vector<BehaviorParams>& behaviors);
 
+// One axis of a coupled arbiter (~axes, ~<name>/...): a 1-D space whose VoteArrays it also takes.
+struct AxisParams {
+  std::string name;               // e.g. "turn", "speed": its 1-D voters publish on damn/<name>/votes
+  double min = 0.0;               // command value of the first option
+  double max = 1.0;               // command value of the last option
+  int count = 2;                  // number of options, >= 2
+  double smoothing_sigma = 0.0;   // Gaussian sigma along this axis, axis units; 0 = off
+  double fallback_command = 0.0;  // command on this axis reported when the result is invalid
+};
+
 struct ArbiterParams {
   std::string space = "turn";     // command space name; topics are damn/<space>/votes and /state
   double min = -0.2;              // command value of the first option (turn: curvature 1/m)
@@ -53,6 +64,15 @@ struct ArbiterParams {
   // link loss leaves TCP retrying with backoff; a new connection resumes at once). 0 = never.
   double resubscribe_after = 0.5;
   std::vector<BehaviorParams> behaviors;
+  // A coupled arbiter (paper, sec. 2.4: votes on a combination of turn and speed): its axes,
+  // 2 .. 4, the last fastest in the grid (e.g. turn, speed); min, max, count, smoothing_sigma
+  // and fallback_command above are then unused. Empty = a 1-D arbiter.
+  std::vector<AxisParams> axes{};
+
+  // The axes the arbiter fuses on: `axes`, or the one axis of a 1-D arbiter (space, min, ...).
+  std::vector<AxisParams> effectiveAxes() const;
+  // An axis' defaults: the named space's (defaultsFor).
+  static AxisParams axisDefaults(const std::string& name);
 
   // Defaults of the named space, the behaviors' (damn_common/command_spaces.h): turn =
   // [-0.2, 0.2] 1/m x 81, sigma 0.01; speed = [-1, 5] m/s x 61, sigma 0.1; any other name

@@ -10,8 +10,11 @@
 namespace damn_arbiter {
 
 struct CommandMuxParams {
-  std::string turn_space = "turn";     // reads damn/<turn_space>/state
-  std::string speed_space = "speed";   // reads damn/<speed_space>/state
+  std::string turn_space = "turn";    // reads damn/<turn_space>/state
+  std::string speed_space = "speed";  // reads damn/<speed_space>/state
+  // A coupled arbiter's space (e.g. "drive"): one state, damn/<coupled_space>/state, gives the
+  // command on its turn_space and speed_space axes (one decision); "" = two 1-D arbiters.
+  std::string coupled_space = "";
   double state_timeout = 0.5;          // s since the last state of an arbiter before it is stale
   double rate = 10.0;                  // Hz, watchdog: publish a stop when a state is missing
   std::string frame_id = "base_link";  // header.frame_id of damn/command

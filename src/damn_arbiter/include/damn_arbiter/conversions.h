@@ -6,6 +6,7 @@
 #include <damn_msgs/GroundVotes.h>
 #include <damn_msgs/PanTiltVotes.h>
 #include <damn_msgs/VoteArray.h>
+#include <damn_msgs/VoteGrid.h>
 #include <geometry_msgs/Point32.h>
 
 #include "damn_arbiter/arbiter_core.h"
@@ -16,10 +17,12 @@ namespace damn_arbiter {
 
 // The message as a Ballot stamped with its header stamp.
 Ballot toBallot(const damn_msgs::VoteArray& msg);
+// A VoteGrid as a Ballot (axes and their names; counts clamped, the core checks them).
+Ballot toBallot(const damn_msgs::VoteGrid& msg);
 // One behavior's row of an arbiter state: its weight, freshness, last votes and the
 // number of its messages rejected so far.
 damn_msgs::BehaviorState toMsg(const BehaviorRecord& b, const std::vector<float>& votes, std::uint64_t rejected);
-// The whole state of a 1-D arbiter after a cycle at `stamp`; `out` is reused between
+// The whole state of an arbiter (1-D or coupled) after a cycle at `stamp`; `out` is reused between
 // cycles (its vectors keep their capacity).
 void toMsg(const ArbiterCore& core, const ros::Time& stamp, damn_msgs::ArbiterState* out);
 geometry_msgs::Point32 toPoint32(const Point2& p);

@@ -13,4 +13,9 @@ namespace damn_arbiter {
 void resample(const CommandSpace& from, const std::vector<float>& votes, const CommandSpace& to,
               std::vector<float>* out);
 
+// A coupled arbiter's use of a 1-D vote on one of its axes: out[flat] = line[option of `flat`
+// along `axis`], the same vote for every option of the other axes. line has space.axis(axis).count
+// values; out gets space.size().
+void broadcast(const CommandSpace& space, std::size_t axis, const std::vector<float>& line, std::vector<float>* out);
+
 }  // namespace damn_arbiter

@@ -21,10 +21,39 @@ ArbiterParams ArbiterParams::defaultsFor(const std::string& space) {
   return p;
 }
 
+AxisParams ArbiterParams::axisDefaults(const std::string& name) {
+  const ArbiterParams d = defaultsFor(name);
+  return {name, d.min, d.max, d.count, d.smoothing_sigma, d.fallback_command};
+}
+
+std::vector<AxisParams> ArbiterParams::effectiveAxes() const {
+  if (!axes.empty()) return axes;
+  return {AxisParams{space, min, max, count, smoothing_sigma, fallback_command}};
+}
+
 std::string ArbiterParams::check() const {
   const auto finite = [](double v) { return std::isfinite(v); };
   if (space.empty() || space.find_first_of("/ ") != std::string::npos)
     return "space: must be a non-empty name without '/' or spaces";
+  if (!axes.empty()) {
+    if (axes.size() < 2 || axes.size() > 4) return "axes: a coupled arbiter has 2 to 4 axes";
+    std::set<std::string> names;
+    double options = 1.0;
+    for (const AxisParams& a : axes) {
+      const std::string n = a.name + "/";
+      if (a.name.empty() || a.name.find_first_of("/ ") != std::string::npos || a.name == space)
+        return "axes: '" + a.name + "' must be a non-empty name without '/' or spaces, not the arbiter's space";
+      if (!names.insert(a.name).second) return "axes: '" + a.name + "' listed twice";
+      if (!finite(a.min) || !finite(a.max)) return n + "min/max: must be finite";
+      if (!(a.min < a.max)) return n + "min: must be less than max";
+      if (a.count < 2) return n + "count: must be at least 2";
+      if (!finite(a.smoothing_sigma) || a.smoothing_sigma < 0.0) return n + "smoothing_sigma: must be finite and >= 0";
+      if (!finite(a.fallback_command)) return n + "fallback_command: must be finite";
+      options *= a.count;
+    }
+    if (options > max_options)
+      return "axes: the grid has more options than max_options (" + std::to_string(max_options) + ")";
+  }
   if (!finite(min) || !finite(max)) return "min/max: must be finite";
   if (!(min < max)) return "min: must be less than max";
   if (count < 2 || count > 100000) return "count: must be between 2 and 100000";

@@ -3,8 +3,21 @@
 #include <algorithm>
 
 #include "damn_arbiter/peak.h"
+#include "damn_arbiter/vector_clones.h"
 
 namespace damn_arbiter {
+
+namespace {
+DAMN_VECTOR_CLONES
+void addWeighted(double* sum, const float* votes, double weight, std::size_t n) {
+  for (std::size_t i = 0; i < n; ++i) sum[i] += weight * votes[i];
+}
+
+DAMN_VECTOR_CLONES
+void scale(double* values, double factor, std::size_t n) {
+  for (std::size_t i = 0; i < n; ++i) values[i] *= factor;
+}
+}  // namespace
 
 Fusion::Fusion(const CommandSpace& space, const std::vector<double>& sigma) : space_(space), smoother_(space, sigma) {}
 
@@ -13,13 +26,10 @@ void Fusion::weightedSum(const std::vector<Contribution>& inputs, std::vector<do
   double total = 0.0;
   for (const Contribution& c : inputs) {
     if (c.weight <= 0.0) continue;
-    const float* v = c.votes->data();
-    double* s = sum->data();
-    for (std::size_t i = 0, n = sum->size(); i < n; ++i) s[i] += c.weight * v[i];
+    addWeighted(sum->data(), c.votes->data(), c.weight, sum->size());
     total += c.weight;
   }
-  if (total > 0.0)
-    for (double& s : *sum) s /= total;
+  if (total > 0.0) scale(sum->data(), 1.0 / total, sum->size());
 }
 
 long Fusion::priorityOption(const std::vector<Contribution>& inputs, const std::vector<std::uint8_t>& vetoed,

@@ -4,7 +4,56 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "damn_arbiter/vector_clones.h"
+
 namespace damn_arbiter {
+
+namespace {
+// One axis' pass: dst[e] = norm[i] * sum over j = lo .. hi of taps[j] src[e + j stride], where i
+// is e's option on the axis and lo .. hi the taps that fall inside. Each option's sum runs over j
+// in ascending order however it is vectorised, so every path gives the same bits.
+DAMN_VECTOR_CLONES
+void smoothAxis(const double* src, double* dst, int count, std::ptrdiff_t stride, std::size_t lines, const double* taps,
+                int radius, const double* norm) {
+  for (std::size_t outer = 0; outer < lines; ++outer) {
+    const std::ptrdiff_t block = static_cast<std::ptrdiff_t>(outer) * count * stride;
+    if (stride == 1) {  // the last axis: the options where every tap is inside, all at once
+      const double* line = src + block;
+      double* out = dst + block;
+      const int first = std::min(radius, count), last = std::max(first, count - radius);  // [first, last)
+      std::fill(out + first, out + last, 0.0);
+      for (int j = -radius; j <= radius; ++j) {
+        const double t = taps[j];
+        for (int i = first; i < last; ++i) out[i] += t * line[i + j];
+      }
+      for (int i = 0; i < count; ++i) {
+        if (i >= first && i < last) {
+          out[i] *= norm[i];
+          continue;
+        }
+        const int lo = std::max(-radius, -i), hi = std::min(radius, count - 1 - i);
+        double acc = 0.0;
+        for (int j = lo; j <= hi; ++j) acc += taps[j] * line[i + j];
+        out[i] = acc * norm[i];
+      }
+      continue;
+    }
+    // An outer axis: whole rows of `stride` contiguous options at once.
+    for (int i = 0; i < count; ++i) {
+      const int lo = std::max(-radius, -i), hi = std::min(radius, count - 1 - i);
+      double* row_out = dst + block + i * stride;
+      const double* centre = src + block + i * stride;
+      std::fill(row_out, row_out + stride, 0.0);
+      for (int j = lo; j <= hi; ++j) {
+        const double t = taps[j];
+        const double* row = centre + j * stride;
+        for (std::ptrdiff_t inner = 0; inner < stride; ++inner) row_out[inner] += t * row[inner];
+      }
+      for (std::ptrdiff_t inner = 0; inner < stride; ++inner) row_out[inner] *= norm[i];
+    }
+  }
+}
+}  // namespace
 
 GaussianSmoother::GaussianSmoother(const CommandSpace& space, const std::vector<double>& sigma)
     : space_(space), kernels_(space.dims()) {
@@ -43,20 +92,7 @@ void GaussianSmoother::apply(const std::vector<double>& in, std::vector<double>*
     const int count = space_.axis(d).count;
     const std::ptrdiff_t stride = static_cast<std::ptrdiff_t>(space_.stride(d));
     const std::size_t lines = in.size() / (static_cast<std::size_t>(count) * static_cast<std::size_t>(stride));
-    // Walk each line along axis d (base = first option of the line) to avoid index arithmetic per tap.
-    for (std::size_t outer = 0; outer < lines; ++outer) {
-      for (std::ptrdiff_t inner = 0; inner < stride; ++inner) {
-        const std::ptrdiff_t base = static_cast<std::ptrdiff_t>(outer) * count * stride + inner;
-        for (int i = 0; i < count; ++i) {
-          const int lo = std::max(-k.radius, -i), hi = std::min(k.radius, count - 1 - i);
-          const double* centre = src + base + i * stride;
-          const double* taps = k.taps.data() + k.radius;
-          double acc = 0.0;
-          for (int j = lo; j <= hi; ++j) acc += taps[j] * centre[j * stride];
-          scratch_[static_cast<std::size_t>(base + i * stride)] = acc * k.norm[static_cast<std::size_t>(i)];
-        }
-      }
-    }
+    smoothAxis(src, scratch_.data(), count, stride, lines, k.taps.data() + k.radius, k.radius, k.norm.data());
     out->swap(scratch_);
   }
 }

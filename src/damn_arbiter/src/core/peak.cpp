@@ -21,13 +21,21 @@ long bestOption(const CommandSpace& space, const std::vector<double>& values, co
                 const std::vector<double>& previous) {
   long best = -1;
   double best_value = -std::numeric_limits<double>::infinity();
-  double best_distance = 0.0;
+  double best_distance = -1.0;  // of `best`, computed at its first tie (most options never tie)
+  const bool any_vetoed = !vetoed.empty();
   for (std::size_t i = 0; i < values.size(); ++i) {
-    if (!vetoed.empty() && vetoed[i]) continue;
+    if (any_vetoed && vetoed[i]) continue;
     const double v = values[i];
-    if (best >= 0 && v < best_value - kTieTolerance) continue;
+    if (best < 0 || v > best_value + kTieTolerance) {
+      best = static_cast<long>(i);
+      best_value = v;
+      best_distance = -1.0;
+      continue;
+    }
+    if (v < best_value - kTieTolerance) continue;
+    if (best_distance < 0.0) best_distance = distanceInOptions(space, static_cast<std::size_t>(best), previous);
     const double dist = distanceInOptions(space, i, previous);
-    if (best >= 0 && v <= best_value + kTieTolerance && dist >= best_distance) continue;
+    if (dist >= best_distance) continue;
     best = static_cast<long>(i);
     best_value = std::max(v, best_value);
     best_distance = dist;

@@ -1,5 +1,6 @@
 #include "damn_arbiter/resample.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -35,6 +36,14 @@ void resample(const CommandSpace& from, const std::vector<float>& votes, const C
   if (from.dims() != to.dims()) throw std::invalid_argument("resample: spaces differ in dimension");
   if (votes.size() != from.size()) throw std::invalid_argument("resample: vote count does not match grid");
   const std::size_t dims = to.dims();
+  bool same = true;
+  for (std::size_t d = 0; d < dims; ++d)
+    same = same && from.axis(d).count == to.axis(d).count && from.axis(d).min == to.axis(d).min &&
+           from.axis(d).max == to.axis(d).max;
+  if (same) {  // a behavior on the arbiter's own grid (the usual case): nothing to interpolate
+    out->assign(votes.begin(), votes.end());
+    return;
+  }
   std::vector<std::vector<Tap>> axis_taps(dims);
   for (std::size_t d = 0; d < dims; ++d) axis_taps[d] = taps(from.axis(d), to.axis(d));
 
@@ -59,6 +68,17 @@ void resample(const CommandSpace& from, const std::vector<float>& votes, const C
     }
     (*out)[flat] = static_cast<float>(sum);
   }
+}
+
+void broadcast(const CommandSpace& space, std::size_t axis, const std::vector<float>& line, std::vector<float>* out) {
+  if (axis >= space.dims() || line.size() != static_cast<std::size_t>(space.axis(axis).count))
+    throw std::invalid_argument("broadcast: the line does not match the axis");
+  out->resize(space.size());
+  // Row-major: option i of the axis repeats in runs of stride(axis), every stride * count options.
+  const std::size_t stride = space.stride(axis), period = stride * line.size();
+  for (std::size_t base = 0; base < out->size(); base += period)
+    for (std::size_t i = 0; i < line.size(); ++i)
+      std::fill_n(out->begin() + static_cast<std::ptrdiff_t>(base + i * stride), stride, line[i]);
 }
 
 }  // namespace damn_arbiter

@@ -22,6 +22,7 @@ const char* reasonName(RejectReason r) {
     case RejectReason::kTransform: return "transform";
     case RejectReason::kLifetimeTooLong: return "lifetime_too_long";
     case RejectReason::kWrongSender: return "wrong_sender";
+    case RejectReason::kWrongAxes: return "wrong_axes";
     case RejectReason::kCount: break;
   }
   return "unknown";
@@ -41,10 +42,11 @@ const char* reasonText(RejectReason r) {
     case RejectReason::kFutureStamp: return "stamp is further in the future than vote_timeout";
     case RejectReason::kBadPolygon: return "a polygon has fewer than 3 vertices";
     case RejectReason::kBadPatch: return "patch resolution <= 0 or width * height != number of votes";
-    case RejectReason::kBadGrid: return "pan-tilt grid: min >= max, count < 2 or counts do not match the votes";
+    case RejectReason::kBadGrid: return "grid: min >= max, count < 2 or counts do not match the votes";
     case RejectReason::kTransform: return "no transform from the message's frame into odom";
     case RejectReason::kLifetimeTooLong: return "lifetime is longer than the arbiter's max_lifetime";
     case RejectReason::kWrongSender: return "sent by a node that may not publish this behavior";
+    case RejectReason::kWrongAxes: return "votes on axes this arbiter does not have (names, order or number)";
     case RejectReason::kCount: break;
   }
   return "unknown reason";
@@ -54,13 +56,27 @@ RejectReason checkBallot(const Ballot& b) {
   if (b.votes.empty()) return RejectReason::kEmpty;
   if (b.votes.size() < 2) return RejectReason::kTooFewVotes;
   if (b.votes.size() > kMaxVotes) return RejectReason::kTooManyVotes;
-  if (!std::isfinite(b.min) || !std::isfinite(b.max)) return RejectReason::kNonFinite;
+  const bool grid = !b.axes.empty() || !b.axis_names.empty();  // a VoteGrid (with or without axes)
+  if (grid) {
+    if (b.axis_names.size() != b.axes.size()) return RejectReason::kWrongAxes;
+    std::size_t product = 1;
+    for (const Axis& a : b.axes) {
+      if (!std::isfinite(a.min) || !std::isfinite(a.max)) return RejectReason::kNonFinite;
+      if (!(a.min < a.max)) return RejectReason::kBadRange;
+      if (a.count < 2 || static_cast<std::size_t>(a.count) > kMaxVotes) return RejectReason::kBadGrid;
+      product *= static_cast<std::size_t>(a.count);
+      if (product > kMaxVotes) return RejectReason::kBadGrid;
+    }
+    if (product != b.votes.size()) return RejectReason::kBadGrid;
+  } else if (!std::isfinite(b.min) || !std::isfinite(b.max)) {
+    return RejectReason::kNonFinite;
+  }
   bool out_of_range = false;
   for (float v : b.votes) {
     if (!std::isfinite(v)) return RejectReason::kNonFinite;
     if (v < -1.0f || v > 1.0f) out_of_range = true;
   }
-  if (!(b.min < b.max)) return RejectReason::kBadRange;
+  if (!grid && !(b.min < b.max)) return RejectReason::kBadRange;
   if (out_of_range) return RejectReason::kOutOfRange;
   if (!std::isfinite(b.lifetime) || b.lifetime < 0.0) return RejectReason::kBadLifetime;
   return RejectReason::kNone;

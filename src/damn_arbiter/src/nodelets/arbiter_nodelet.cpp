@@ -1,4 +1,5 @@
-// damn_arbiter/Arbiter: hosts one ArbiterCore. It decodes VoteArray messages within
+// damn_arbiter/Arbiter: hosts one ArbiterCore. It decodes VoteArray (and, on a coupled
+// arbiter, VoteGrid) messages within
 // ~max_options (bounded_message.h), refuses connections with another md5sum, converts the
 // rest into Ballots that carry the sending node's name, runs a cycle at ~rate (and on accepted
 // votes when ~cycle_on_vote, at most one per ~min_cycle_interval: CycleCoalescer), and
@@ -8,6 +9,7 @@
 #include <damn_msgs/ArbiterState.h>
 #include <damn_msgs/SetWeights.h>
 #include <damn_msgs/VoteArray.h>
+#include <damn_msgs/VoteGrid.h>
 #include <dynamic_reconfigure/server.h>
 #include <nodelet/nodelet.h>
 #include <ros/callback_queue.h>
@@ -72,7 +74,7 @@ class FunctionCallback : public ros::CallbackInterface {
 class ArbiterNodelet : public nodelet::Nodelet {
  public:
   ~ArbiterNodelet() override {
-    votes_sub_.shutdown();
+    for (ros::Subscriber& sub : votes_subs_) sub.shutdown();
     if (votes_queue_) getNodeHandle().getCallbackQueue()->removeByID(reinterpret_cast<uint64_t>(this));
   }
 
@@ -89,7 +91,15 @@ class ArbiterNodelet : public nodelet::Nodelet {
     const ArbiterParams& p = core_->params();
     const std::string base = "damn/" + p.space;
     state_pub_ = nh.advertise<damn_msgs::ArbiterState>(base + "/state", 10);
-    votes_topic_ = nh.resolveName(base + "/votes");
+    // A 1-D arbiter: VoteArrays on damn/<space>/votes. A coupled one: VoteGrids there, and
+    // VoteArrays on each axis' own topic, damn/<axis>/votes.
+    if (core_->coupled()) {
+      topics_.push_back({nh.resolveName(base + "/votes"), "", true});
+      for (const AxisParams& a : core_->axes())
+        topics_.push_back({nh.resolveName("damn/" + a.name + "/votes"), a.name, false});
+    } else {
+      topics_.push_back({nh.resolveName(base + "/votes"), "", false});
+    }
     votes_queue_ = std::make_unique<VotesQueue>([this] {
       getNodeHandle().getCallbackQueue()->addCallback(boost::make_shared<FunctionCallback>([this] { drainVotes(); }),
                                                       reinterpret_cast<uint64_t>(this));
@@ -114,17 +124,27 @@ class ArbiterNodelet : public nodelet::Nodelet {
     reconfigure_ = std::make_unique<dynamic_reconfigure::Server<ArbiterConfig>>(reconfigure_mutex_, pnh);
     ArbiterConfig initial;
     initial.rate = p.rate;
-    initial.smoothing_sigma = p.smoothing_sigma;
+    initial.smoothing_sigma = core_->axes()[0].smoothing_sigma;
+    initial.smoothing_sigma_2 = core_->axes().size() > 1 ? core_->axes()[1].smoothing_sigma : 0.0;
     initial.vote_timeout = p.vote_timeout;
     initial.mode = modeName(p.mode);
     reconfigure_->updateConfig(initial);
     reconfigure_->setCallback([this](ArbiterConfig& c, uint32_t level) { onReconfigure(c, level); });
 
-    NODELET_INFO("arbiter '%s': %d options in [%g, %g], %zu behaviors, mode %s, %g Hz", p.space.c_str(), p.count, p.min,
-                 p.max, p.behaviors.size(), modeName(p.mode).c_str(), p.rate);
+    std::string grid;
+    for (const AxisParams& a : core_->axes())
+      grid += (grid.empty() ? "" : " x ") + a.name + " " + std::to_string(a.count) + " in [" + std::to_string(a.min) +
+              ", " + std::to_string(a.max) + "]";
+    NODELET_INFO("arbiter '%s'%s: %s, %zu behaviors, mode %s, %g Hz", p.space.c_str(),
+                 core_->coupled() ? " (coupled)" : "", grid.c_str(), p.behaviors.size(), modeName(p.mode).c_str(),
+                 p.rate);
   }
 
-  using VoteEvent = BoundedEvent<damn_msgs::VoteArray>;
+  struct VoteTopic {
+    std::string resolved;
+    std::string axis;  // a coupled arbiter's VoteArrays: the axis they vote on; "" otherwise
+    bool grid;         // VoteGrid, else VoteArray
+  };
 
   void subscribeVotes() {
     // Room for every behavior to send kQueuePerBehavior votes while this callback thread waits
@@ -132,9 +152,17 @@ class ArbiterNodelet : public nodelet::Nodelet {
     const std::size_t queue = std::max<std::size_t>(100, kQueuePerBehavior * core_->params().behaviors.size());
     DecodeLimits limits;
     limits.max_array = static_cast<std::uint32_t>(core_->params().max_options);
-    votes_sub_ = subscribeBounded<damn_msgs::VoteArray>(
-        getNodeHandle(), votes_topic_, static_cast<std::uint32_t>(queue), limits,
-        [this](const VoteEvent& e) { onVoteEvent(e); }, votes_queue_.get());
+    votes_subs_.clear();
+    for (const VoteTopic& t : topics_) {
+      if (t.grid)
+        votes_subs_.push_back(subscribeBounded<damn_msgs::VoteGrid>(
+            getNodeHandle(), t.resolved, static_cast<std::uint32_t>(queue), limits,
+            [this, &t](const BoundedEvent<damn_msgs::VoteGrid>& e) { onVoteEvent(e, t); }, votes_queue_.get()));
+      else
+        votes_subs_.push_back(subscribeBounded<damn_msgs::VoteArray>(
+            getNodeHandle(), t.resolved, static_cast<std::uint32_t>(queue), limits,
+            [this, &t](const BoundedEvent<damn_msgs::VoteArray>& e) { onVoteEvent(e, t); }, votes_queue_.get()));
+    }
   }
 
   // Every queued vote, then at most one cycle for the whole batch (coalesced as one vote).
@@ -154,18 +182,20 @@ class ArbiterNodelet : public nodelet::Nodelet {
     }
   }
 
-  void onVoteEvent(const VoteEvent& event) {
+  template <typename M>
+  void onVoteEvent(const BoundedEvent<M>& event, const VoteTopic& topic) {
     // Votes that waited in the queue mean this thread is behind, not that a link is silent.
     if ((ros::Time::now() - event.getReceiptTime()).toSec() > kBehindLag) behind_at_ = ros::SteadyTime::now().toSec();
-    onVotes(event);
+    onVotes(event, topic);
   }
 
-  void onVotes(const VoteEvent& event) {
+  template <typename M>
+  void onVotes(const BoundedEvent<M>& event, const VoteTopic& votes_topic) {
     const ros::Time now = ros::Time::now();
     const std::string sender = senderOf(event);
-    const std::string topic = "damn/" + core_->params().space + "/votes";
-    const Bounded<damn_msgs::VoteArray>& in = *event.getMessage();
-    const std::string refused = checkConnection<damn_msgs::VoteArray>(event);
+    const std::string& topic = votes_topic.resolved;
+    const Bounded<M>& in = *event.getMessage();
+    const std::string refused = checkConnection<M>(event);
     if (!refused.empty()) {
       ++wrong_md5_;
       rejections_.report(topic + " from " + sender, refused);
@@ -178,6 +208,7 @@ class ArbiterNodelet : public nodelet::Nodelet {
     }
     Ballot ballot = toBallot(in.msg);
     ballot.sender = sender;
+    ballot.axis = votes_topic.axis;
     const RejectReason r = core_->submit(ballot, now.toSec());
     if (r != RejectReason::kNone) {
       // Throttled per behavior and sender, so that one noisy behavior does not hide another;
@@ -275,21 +306,20 @@ class ArbiterNodelet : public nodelet::Nodelet {
     }
     if (stale.empty()) return;
     ++resubscriptions_;
-    NODELET_WARN_THROTTLE(5.0, "arbiter '%s': no votes for %.2f s from %s, still publishing %s: resubscribing",
-                          core_->params().space.c_str(), core_->params().resubscribe_after, stale.c_str(),
-                          votes_topic_.c_str());
-    votes_sub_.shutdown();
-    subscribeVotes();
+    NODELET_WARN_THROTTLE(5.0, "arbiter '%s': no votes for %.2f s from %s, still publishing votes: resubscribing",
+                          core_->params().space.c_str(), core_->params().resubscribe_after, stale.c_str());
+    subscribeVotes();  // the old subscriptions end as they are replaced
   }
 
-  // The nodes the master lists as publishers of the votes topic; false if it cannot be asked.
+  // The nodes the master lists as publishers of the votes topics; false if it cannot be asked.
   bool votePublishers(std::set<std::string>* out) {
     XmlRpc::XmlRpcValue args, result, payload;
     args[0] = ros::this_node::getName();
     if (!ros::master::execute("getSystemState", args, result, payload, false)) return false;
     XmlRpc::XmlRpcValue& pubs = payload[0];
     for (int i = 0; i < pubs.size(); ++i)
-      if (static_cast<std::string>(pubs[i][0]) == votes_topic_)
+      if (std::any_of(topics_.begin(), topics_.end(),
+                      [&](const VoteTopic& t) { return t.resolved == static_cast<std::string>(pubs[i][0]); }))
         for (int j = 0; j < pubs[i][1].size(); ++j) out->insert(static_cast<std::string>(pubs[i][1][j]));
     return true;
   }
@@ -307,7 +337,11 @@ class ArbiterNodelet : public nodelet::Nodelet {
 
   void onReconfigure(ArbiterConfig& config, uint32_t) {
     try {
-      core_->setSmoothingSigma(config.smoothing_sigma);
+      std::vector<double> sigmas;
+      for (const AxisParams& a : core_->axes()) sigmas.push_back(a.smoothing_sigma);
+      sigmas[0] = config.smoothing_sigma;
+      if (sigmas.size() > 1) sigmas[1] = config.smoothing_sigma_2;
+      core_->setSmoothingSigmas(sigmas);
       core_->setVoteTimeout(config.vote_timeout);
       ArbitrationMode mode;
       if (parseMode(config.mode, &mode))
@@ -377,8 +411,8 @@ class ArbiterNodelet : public nodelet::Nodelet {
   std::unique_ptr<ArbiterCore> core_;
   damn_msgs::ArbiterState state_;
   ros::Publisher state_pub_;
-  ros::Subscriber votes_sub_;
-  std::string votes_topic_;  // resolved
+  std::vector<ros::Subscriber> votes_subs_;  // one per entry of topics_
+  std::vector<VoteTopic> topics_;            // resolved names
   LinkWatch link_watch_{0.0};
   std::uint64_t resubscriptions_ = 0;
   double behind_at_ = -1e9;  // steady s when a vote last waited > kBehindLag in the queue

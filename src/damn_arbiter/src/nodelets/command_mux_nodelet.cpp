@@ -1,5 +1,6 @@
 // damn_arbiter/CommandMux: joins the turn and speed arbiters' states into one vehicle
-// command (damn_msgs/Command and geometry_msgs/Twist). It is the last line of defence: its
+// command (damn_msgs/Command and geometry_msgs/Twist), or takes both from one coupled
+// arbiter's state (~coupled_space). It is the last line of defence: its
 // stop rule (core: command_gate.h) turns an invalid or stale state, an emergency stop, or a
 // non-finite value into speed 0. Callbacks run on the single-threaded node handle.
 #include <damn_msgs/ArbiterState.h>
@@ -29,6 +30,7 @@ class CommandMuxNodelet : public nodelet::Nodelet {
     // The newest votes_stamp of each behavior whose votes ran a cycle: a state holds every
     // behavior's last votes, so it answers them all, whichever vote ran it.
     std::map<std::string, ros::Time> answered;
+    std::string axis;  // a coupled state's axis this input reads; "" = a 1-D state's command
 
     ArbiterOutput output(const ros::Time& now) const {
       ArbiterOutput o;
@@ -38,6 +40,14 @@ class CommandMuxNodelet : public nodelet::Nodelet {
       o.valid = state->valid;
       o.command = state->command;
       o.reason = state->reason;
+      if (axis.empty()) return o;
+      for (std::size_t d = 0; d < state->axes.size(); ++d)
+        if (state->axes[d].name == axis && d < state->commands.size()) {
+          o.command = state->commands[d];
+          return o;
+        }
+      o.valid = false;
+      o.reason = "the coupled state has no command on axis '" + axis + "'";
       return o;
     }
   };
@@ -53,19 +63,43 @@ class CommandMuxNodelet : public nodelet::Nodelet {
     command_pub_ = nh.advertise<damn_msgs::Command>("damn/command", 10);
     twist_pub_ = nh.advertise<geometry_msgs::Twist>("cmd_vel", 10);
     const auto hints = ros::TransportHints().tcpNoDelay();
-    turn_sub_ = nh.subscribe<damn_msgs::ArbiterState>(
-        "damn/" + params_.turn_space + "/state", 10,
-        [this](const damn_msgs::ArbiterState::ConstPtr& m) { onState(m, &turn_); }, ros::VoidConstPtr(), hints);
-    speed_sub_ = nh.subscribe<damn_msgs::ArbiterState>(
-        "damn/" + params_.speed_space + "/state", 10,
-        [this](const damn_msgs::ArbiterState::ConstPtr& m) { onState(m, &speed_); }, ros::VoidConstPtr(), hints);
+    if (!params_.coupled_space.empty()) {
+      turn_.axis = params_.turn_space;
+      speed_.axis = params_.speed_space;
+      turn_sub_ = nh.subscribe<damn_msgs::ArbiterState>(
+          "damn/" + params_.coupled_space + "/state", 10,
+          [this](const damn_msgs::ArbiterState::ConstPtr& m) { onCoupledState(m); }, ros::VoidConstPtr(), hints);
+    } else {
+      subscribeStates(nh, hints);
+    }
     estop_sub_ = nh.subscribe("damn/estop", 10, &CommandMuxNodelet::onEstop, this);
     diagnostics_.start(nh, getPrivateNodeHandle(), getName(), "damn_command_mux", "command mux",
                        [this](diagnostic_updater::DiagnosticStatusWrapper& stat) { diagnose(stat); });
     watchdog_ = nh.createTimer(ros::Duration(1.0 / params_.rate), &CommandMuxNodelet::onWatchdog, this);
   }
 
+  void subscribeStates(ros::NodeHandle& nh, const ros::TransportHints& hints) {
+    turn_sub_ = nh.subscribe<damn_msgs::ArbiterState>(
+        "damn/" + params_.turn_space + "/state", 10,
+        [this](const damn_msgs::ArbiterState::ConstPtr& m) { onState(m, &turn_); }, ros::VoidConstPtr(), hints);
+    speed_sub_ = nh.subscribe<damn_msgs::ArbiterState>(
+        "damn/" + params_.speed_space + "/state", 10,
+        [this](const damn_msgs::ArbiterState::ConstPtr& m) { onState(m, &speed_); }, ros::VoidConstPtr(), hints);
+  }
+
+  // One decision for both: the same state is the turn and the speed input.
+  void onCoupledState(const damn_msgs::ArbiterState::ConstPtr& msg) {
+    record(msg, &turn_);
+    record(msg, &speed_);
+    publish();
+  }
+
   void onState(const damn_msgs::ArbiterState::ConstPtr& msg, Input* input) {
+    record(msg, input);
+    publish();
+  }
+
+  void record(const damn_msgs::ArbiterState::ConstPtr& msg, Input* input) {
     input->state = msg;
     input->received = ros::Time::now();
     ++input->count;
@@ -74,7 +108,6 @@ class CommandMuxNodelet : public nodelet::Nodelet {
       t = std::max(t, msg->votes_stamp);
       last_trigger_ = msg->votes_behavior;
     }
-    publish();
   }
 
   void onEstop(const std_msgs::Bool::ConstPtr& msg) {

@@ -16,6 +16,20 @@ Ballot toBallot(const damn_msgs::VoteArray& msg) {
   return b;
 }
 
+Ballot toBallot(const damn_msgs::VoteGrid& msg) {
+  Ballot b;
+  b.behavior = msg.behavior;
+  b.stamp = msg.header.stamp.toSec();
+  b.lifetime = msg.lifetime.toSec();
+  for (const damn_msgs::VoteAxis& a : msg.axes) {
+    b.axis_names.push_back(a.name);
+    b.axes.push_back(Axis{a.min, a.max, static_cast<int>(std::min<std::uint32_t>(a.count, kMaxVotes))});
+  }
+  if (b.axes.empty()) b.axis_names.push_back("");  // a grid without axes: refused as wrong_axes, not as a VoteArray
+  b.votes = msg.votes;
+  return b;
+}
+
 damn_msgs::BehaviorState toMsg(const BehaviorRecord& b, const std::vector<float>& votes, std::uint64_t rejected) {
   damn_msgs::BehaviorState out;
   out.name = b.params.name;
@@ -36,15 +50,32 @@ void toMsg(const ArbiterCore& core, const ros::Time& stamp, damn_msgs::ArbiterSt
   s.space = p.space;
   s.mode = modeName(p.mode);
   s.weight_set = core.weightSet();
-  s.min = static_cast<float>(p.min);
-  s.max = static_cast<float>(p.max);
-  s.smoothing_sigma = p.smoothing_sigma;
+  const std::vector<AxisParams>& axes = core.axes();
+  s.min = static_cast<float>(axes[0].min);
+  s.max = static_cast<float>(axes[0].max);
+  s.smoothing_sigma = axes[0].smoothing_sigma;
   s.vote_timeout = p.vote_timeout;
+  s.axes.clear();
+  s.axis_sigmas.clear();
+  s.commands.clear();
+  bool finite = true;
+  for (const double c : r.commands) finite = finite && std::isfinite(c);
   s.combined.assign(r.fusion.combined.begin(), r.fusion.combined.end());
   s.smoothed.assign(r.fusion.smoothed.begin(), r.fusion.smoothed.end());
   s.vetoed.assign(r.fusion.vetoed.begin(), r.fusion.vetoed.end());
-  s.valid = r.fusion.valid && std::isfinite(r.command);
-  s.command = s.valid ? r.command : p.fallback_command;
+  s.valid = r.fusion.valid && finite;
+  s.command = s.valid ? r.command : axes[0].fallback_command;
+  if (core.coupled())
+    for (std::size_t d = 0; d < axes.size(); ++d) {
+      damn_msgs::VoteAxis a;
+      a.name = axes[d].name;
+      a.min = static_cast<float>(axes[d].min);
+      a.max = static_cast<float>(axes[d].max);
+      a.count = static_cast<std::uint32_t>(axes[d].count);
+      s.axes.push_back(a);
+      s.axis_sigmas.push_back(axes[d].smoothing_sigma);
+      s.commands.push_back(s.valid ? r.commands[d] : axes[d].fallback_command);
+    }
   s.peak_index = s.valid ? static_cast<int32_t>(r.fusion.peak_index) : -1;
   s.reason = s.valid ? "" : (r.fusion.reason.empty() ? "command not finite" : r.fusion.reason);
   s.behaviors.clear();

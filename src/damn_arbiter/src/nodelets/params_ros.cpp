@@ -62,13 +62,30 @@ ArbiterParams loadArbiterParams(const ros::NodeHandle& pnh) {
   std::string space = "turn";
   readParam(pnh, "space", &space);
   ArbiterParams p = ArbiterParams::defaultsFor(space);
-  readParam(pnh, "min", &p.min);
-  readParam(pnh, "max", &p.max);
-  readParam(pnh, "count", &p.count);
+  // ~axes: a coupled arbiter, each axis under ~<name>/ (a 1-D arbiter's ~min, ... are then unknown).
+  std::vector<std::string> axes;
+  if (pnh.hasParam("axes"))
+    readStringList(pnh, "axes", &axes);
+  else
+    damn_common::markParamRead(pnh, "axes");
+  for (const std::string& name : axes) {
+    AxisParams a = ArbiterParams::axisDefaults(name);
+    readParam(pnh, name + "/min", &a.min);
+    readParam(pnh, name + "/max", &a.max);
+    readParam(pnh, name + "/count", &a.count);
+    readParam(pnh, name + "/smoothing_sigma", &a.smoothing_sigma);
+    readParam(pnh, name + "/fallback_command", &a.fallback_command);
+    p.axes.push_back(a);
+  }
+  if (axes.empty()) {
+    readParam(pnh, "min", &p.min);
+    readParam(pnh, "max", &p.max);
+    readParam(pnh, "count", &p.count);
+    readParam(pnh, "smoothing_sigma", &p.smoothing_sigma);
+    readParam(pnh, "fallback_command", &p.fallback_command);
+  }
   readParam(pnh, "rate", &p.rate);
-  readParam(pnh, "smoothing_sigma", &p.smoothing_sigma);
   readParam(pnh, "vote_timeout", &p.vote_timeout);
-  readParam(pnh, "fallback_command", &p.fallback_command);
   readParam(pnh, "cycle_on_vote", &p.cycle_on_vote);
   readParam(pnh, "min_cycle_interval", &p.min_cycle_interval);
   readParam(pnh, "resubscribe_after", &p.resubscribe_after);
@@ -80,7 +97,12 @@ ArbiterParams loadArbiterParams(const ros::NodeHandle& pnh) {
   readParam(pnh, "max_options", &p.max_options);
   p.behaviors = loadBehaviorTable(pnh, {"weight", "veto", "safety", "required", "node"});
   checkOrFail(p.check());
-  damn_common::rejectUnreadParams(pnh);
+  // dynamic_reconfigure keeps its values on the server: a reloaded (respawned) arbiter finds
+  // ~smoothing_sigma_2, and a coupled one ~smoothing_sigma too (its sigmas start from
+  // ~<axis>/smoothing_sigma).
+  std::vector<std::string> reconfigure_copies{"smoothing_sigma_2"};
+  if (!axes.empty()) reconfigure_copies.push_back("smoothing_sigma");
+  damn_common::rejectUnreadParams(pnh, reconfigure_copies);
   return p;
 }
 
@@ -88,6 +110,7 @@ CommandMuxParams loadCommandMuxParams(const ros::NodeHandle& pnh) {
   CommandMuxParams p;
   readParam(pnh, "turn_space", &p.turn_space);
   readParam(pnh, "speed_space", &p.speed_space);
+  readParam(pnh, "coupled_space", &p.coupled_space);
   readParam(pnh, "state_timeout", &p.state_timeout);
   readParam(pnh, "rate", &p.rate);
   readParam(pnh, "frame_id", &p.frame_id);

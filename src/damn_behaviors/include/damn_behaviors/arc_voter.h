@@ -31,10 +31,13 @@ class ArcVoter {
 
   // points: obstacles in base_link (m); t: s. The speed votes take the lower safe speed of
   // the commanded and the measured arc, as the steering moves from one to the other.
-  // turn_votes is filled for `curvatures`; speed_votes (if not null) for `speeds`.
+  // turn_votes is filled for `curvatures`; speed_votes (if not null) for `speeds`; grid (if
+  // not null, and speed_votes too) with the coupled votes on curvatures x speeds, row-major
+  // (speed fastest; obstacle_votes.h). While backing up, or backing under another behavior,
+  // the grid is the lower of the two 1-D votes.
   void vote(const std::vector<Point2f>& points, double t, const VehicleMotion& motion,
             const std::vector<double>& curvatures, const std::vector<double>& speeds, std::vector<float>* turn_votes,
-            std::vector<float>* speed_votes);
+            std::vector<float>* speed_votes, std::vector<float>* grid = nullptr);
 
   // m kept between a probe's backward arc and the obstacle behind, as the free rear
   // distance is measured to the footprint's edge.

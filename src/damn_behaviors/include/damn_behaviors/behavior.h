@@ -13,6 +13,10 @@
 //      weighted: only the arbiter applies weights) and returns false if it has nothing to
 //      say yet (e.g. no sensor data). The base checks every vector (length, finite, range)
 //      and publishes it as damn_msgs/VoteArray on damn/<space>/votes, stamped `now`.
+//   2b. A coupled voter (paper, sec. 2.4) also declares a grid over some of its spaces with
+//      addGrid(): vote(now) fills grid.votes (row-major, the last axis fastest) and the base
+//      publishes it as damn_msgs/VoteGrid on damn/<grid>/votes, for a coupled arbiter; the
+//      spaces it spans are then computed but not published on their own.
 //   3. A behavior may also vote as soon as an input arrives (voteOnInput(stamp), from its
 //      input callback): vote(now) runs at once and the votes are stamped with the input's
 //      stamp, so the arbiters answer it within one cycle instead of up to one timer period
@@ -25,6 +29,7 @@
 // and the reason and are counted in diagnostics. Every behavior also runs as its own
 // process: rosrun nodelet nodelet standalone damn_behaviors/<Name>
 #include <damn_msgs/VoteArray.h>
+#include <damn_msgs/VoteGrid.h>
 
 #include <memory>
 #include <string>
@@ -44,6 +49,13 @@ class Behavior : public VoterNodelet {
     std::vector<double> values;  // command value of each option
     std::vector<float> votes;    // filled by vote()
     bool enabled = true;         // vote() may switch a space off for one cycle
+    bool published = true;       // false: it is an axis of a grid, not sent on its own
+    ros::Publisher pub;
+  };
+  struct Grid {
+    std::string name;                // the coupled arbiter's space: damn/<name>/votes
+    std::vector<const Space*> axes;  // in the arbiter's order, the last fastest
+    std::vector<float> votes;        // filled by vote(): product of the axes' counts
     ros::Publisher pub;
   };
 
@@ -59,6 +71,10 @@ class Behavior : public VoterNodelet {
   // it. Call from setup().
   Space& addSpace(const damn_common::CommandSpace& space);
 
+  // Declares a grid (see 2b. above) on `axes`, published on damn/<name>/votes; the axes stop
+  // being published on their own. Call from setup(), after addSpace().
+  Grid& addGrid(const std::string& name, const std::vector<Space*>& axes);
+
   // Votes now (see 3. above); `stamp`: the input's header stamp.
   void voteOnInput(const ros::Time& stamp);
 
@@ -66,11 +82,14 @@ class Behavior : public VoterNodelet {
   void onInit() final;
   // vote(now), published stamped `stamp`.
   void tick(const ros::Time& now, const ros::Time& stamp);
+  void publishGrid(const ros::Time& stamp);
   void diagnoseBase(diagnostic_updater::DiagnosticStatusWrapper& stat);
   bool publishable(const Space& s, std::string* why) const;
+  static bool publishable(const std::vector<float>& votes, std::size_t size, std::string* why);
 
   double lifetime_ = 0.0;
   std::vector<std::unique_ptr<Space>> spaces_;
+  std::unique_ptr<Grid> grid_;
   std::uint64_t cycles_ = 0, published_ = 0, silent_ = 0, bad_votes_ = 0;
   std::uint64_t input_votes_ = 0;  // ticks run by voteOnInput()
   ros::Time last_input_vote_;      // ros::Time::now() of the last voteOnInput()

@@ -6,6 +6,9 @@
 //                   |k - k_now| > max_curvature_rate * reaction_time         -> ramps 0 .. -0.5
 //                   (soft: the steering gets there, only later)
 //   speed option v: |k_now| v^2 > max_lateral_accel (same ramp), v > max_speed -> -1
+//   coupled (turn k, speed v): the lateral acceleration ramp of |k| v^2, the steering rate term
+//                   of k, and -1 above max_speed, the lowest of them (paper sec. 2.4: a turn
+//                   is too sharp only at some speeds)
 // On a differential drive (drive_model.h) the options are steer u and wheel speed s, the
 // lateral acceleration is v w = s^2 (1 - |u|) |u| / h, and there is no steering rate term.
 #include <string>
@@ -30,5 +33,9 @@ void limitTurnVotes(const LimitTurnParams& p, const std::vector<double>& turns, 
                     std::vector<float>* votes, const damn_common::DriveModel& drive = {});
 void limitSpeedVotes(const LimitTurnParams& p, const std::vector<double>& speeds, double turn_now,
                      std::vector<float>* votes, const damn_common::DriveModel& drive = {});
+
+// Row-major over turns x speeds (speed fastest).
+void limitCoupledVotes(const LimitTurnParams& p, const std::vector<double>& turns, const std::vector<double>& speeds,
+                       double turn_now, std::vector<float>* votes, const damn_common::DriveModel& drive = {});
 
 }  // namespace damn_behaviors

@@ -54,7 +54,7 @@ void ArcVoter::backUpPreference(const std::vector<Point2f>& obstacles, const std
 
 void ArcVoter::vote(const std::vector<Point2f>& points, double t, const VehicleMotion& motion,
                     const std::vector<double>& curvatures, const std::vector<double>& speeds,
-                    std::vector<float>* turn_votes, std::vector<float>* speed_votes) {
+                    std::vector<float>* turn_votes, std::vector<float>* speed_votes, std::vector<float>* grid) {
   const Pose2D& pose = motion.pose;
   const double speed = motion.speed;
   // The remembered dead ends are obstacles too (back_up.h).
@@ -104,6 +104,7 @@ void ArcVoter::vote(const std::vector<Point2f>& points, double t, const VehicleM
   // The dead-end wall goes just beyond the footprint's clearance zone (circles + margin).
   const double reach = arc_.front + forward_eval_.circleRadius() + arc_.margin;
   const bool backing = back_up_.update(t, progress_, rear_, speed, safe_speed_, pose, reach);
+  bool forward = false;  // the votes are on the arcs ahead
   if (backing) {
     backUpPreference(*obstacles, curvatures);
     back_up_.backingTurnVotes(rear_, speed, preference_, turn_votes);
@@ -111,6 +112,7 @@ void ArcVoter::vote(const std::vector<Point2f>& points, double t, const VehicleM
     // Another behavior backs the vehicle up: what matters now is behind it.
     turnVotes(votes_, rear_, speed, turn_votes);
   } else {
+    forward = true;
     turnVotes(votes_, forward_, speed, turn_votes);
     // An arc that ends at a remembered dead end leads back into it: strongly against (not a
     // veto, which could leave nothing to choose).
@@ -124,6 +126,26 @@ void ArcVoter::vote(const std::vector<Point2f>& points, double t, const VehicleM
                                          : std::min(damn_behaviors::safeSpeed(votes_, rear_[nearest]),
                                                     damn_behaviors::safeSpeed(votes_, rear_[driven]));
   back_up_.speedVotes(speeds, safe_speed_, rear_safe, speed_votes);
+  if (!grid) return;
+  const std::size_t nk = curvatures.size(), nv = speeds.size();
+  grid->resize(nk * nv);
+  const double driven_safe = damn_behaviors::safeSpeed(votes_, forward_[driven]);
+  for (std::size_t i = 0; i < nk; ++i) {
+    float* row = grid->data() + i * nv;
+    // Arc i at speed v: its own stopping distance and safe speed, and no faster than the driven
+    // arc allows (the steering leaves it only gradually), as the 1-D speed votes.
+    const double safe = std::min(damn_behaviors::safeSpeed(votes_, forward_[i]), driven_safe);
+    const bool dead_end = !dead_ends_.empty() && forward_[i] < without_dead_ends_[i] - 1e-9;
+    for (std::size_t j = 0; j < nv; ++j) {
+      if (!forward || speeds[j] <= 0.0) {  // backing, or standing: the two 1-D votes
+        row[j] = std::min((*turn_votes)[i], (*speed_votes)[j]);
+        continue;
+      }
+      float v = std::min(turnVote(votes_, forward_[i], speeds[j]), speedVote(speeds[j], safe));
+      if (dead_end) v = std::min(v, kStronglyAgainst);
+      row[j] = v;
+    }
+  }
 }
 
 }  // namespace damn_behaviors

@@ -28,18 +28,23 @@ std::string LimitTurnParams::check() const {
   return "";
 }
 
+namespace {
+double rateVote(const LimitTurnParams& p, double k, double k_now, const damn_common::DriveModel& drive) {
+  // A differential drive has no steering to wait for.
+  return drive.differential() ? 0.0
+                              : ramp(std::abs(k - k_now) / (p.max_curvature_rate * p.reaction_time), p.soft_band, -0.5);
+}
+double lateralVote(const LimitTurnParams& p, double k, double v, const damn_common::DriveModel& drive) {
+  return ramp(lateralAccel(drive, k, v) / p.max_lateral_accel, p.soft_band, -1.0);
+}
+}  // namespace
+
 void limitTurnVotes(const LimitTurnParams& p, const std::vector<double>& turns, double speed, double turn_now,
                     std::vector<float>* votes, const damn_common::DriveModel& drive) {
   const double v = finiteOr(speed, 0.0), k_now = finiteOr(turn_now, 0.0);
-  const double reach = p.max_curvature_rate * p.reaction_time;
   votes->resize(turns.size());
-  for (std::size_t i = 0; i < turns.size(); ++i) {
-    const double k = turns[i];
-    const double lateral = ramp(lateralAccel(drive, k, v) / p.max_lateral_accel, p.soft_band, -1.0);
-    // A differential drive has no steering to wait for.
-    const double rate = drive.differential() ? 0.0 : ramp(std::abs(k - k_now) / reach, p.soft_band, -0.5);
-    (*votes)[i] = static_cast<float>(std::min(lateral, rate));
-  }
+  for (std::size_t i = 0; i < turns.size(); ++i)
+    (*votes)[i] = static_cast<float>(std::min(lateralVote(p, turns[i], v, drive), rateVote(p, turns[i], k_now, drive)));
 }
 
 void limitSpeedVotes(const LimitTurnParams& p, const std::vector<double>& speeds, double turn_now,
@@ -48,9 +53,24 @@ void limitSpeedVotes(const LimitTurnParams& p, const std::vector<double>& speeds
   votes->resize(speeds.size());
   for (std::size_t i = 0; i < speeds.size(); ++i) {
     const double v = speeds[i];
-    double vote = ramp(lateralAccel(drive, k, v) / p.max_lateral_accel, p.soft_band, -1.0);
+    double vote = lateralVote(p, k, v, drive);
     if (v > p.max_speed + 1e-9) vote = -1.0;
     (*votes)[i] = static_cast<float>(vote);
+  }
+}
+
+void limitCoupledVotes(const LimitTurnParams& p, const std::vector<double>& turns, const std::vector<double>& speeds,
+                       double turn_now, std::vector<float>* votes, const damn_common::DriveModel& drive) {
+  const double k_now = finiteOr(turn_now, 0.0);
+  votes->resize(turns.size() * speeds.size());
+  for (std::size_t i = 0; i < turns.size(); ++i) {
+    const double rate = rateVote(p, turns[i], k_now, drive);
+    for (std::size_t j = 0; j < speeds.size(); ++j) {
+      const double v = speeds[j];
+      double vote = std::min(lateralVote(p, turns[i], v, drive), rate);
+      if (v > p.max_speed + 1e-9) vote = -1.0;
+      (*votes)[i * speeds.size() + j] = static_cast<float>(vote);
+    }
   }
 }
 

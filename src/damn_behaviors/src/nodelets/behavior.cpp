@@ -48,12 +48,32 @@ Behavior::Space& Behavior::addSpace(const damn_common::CommandSpace& space) {
   return *spaces_.back();
 }
 
+Behavior::Grid& Behavior::addGrid(const std::string& name, const std::vector<Space*>& axes) {
+  if (name.empty() || name.find_first_of("/ ") != std::string::npos)
+    throw std::runtime_error("~coupled_space: '" + name + "' must be a non-empty name without '/' or spaces");
+  grid_ = std::make_unique<Grid>();
+  grid_->name = name;
+  std::size_t size = 1;
+  for (Space* a : axes) {
+    a->published = false;
+    grid_->axes.push_back(a);
+    size *= a->values.size();
+  }
+  grid_->votes.assign(size, 0.0f);
+  grid_->pub = getNodeHandle().advertise<damn_msgs::VoteGrid>("damn/" + name + "/votes", 10);
+  return *grid_;
+}
+
 bool Behavior::publishable(const Space& s, std::string* why) const {
-  if (s.votes.size() != s.values.size()) {
+  return publishable(s.votes, s.values.size(), why);
+}
+
+bool Behavior::publishable(const std::vector<float>& votes, std::size_t size, std::string* why) {
+  if (votes.size() != size) {
     *why = "wrong number of votes";
     return false;
   }
-  for (float v : s.votes)
+  for (float v : votes)
     if (!std::isfinite(v) || v < -1.0f || v > 1.0f) {
       *why = "a vote is NaN, Inf or outside [-1, 1]";
       return false;
@@ -78,7 +98,7 @@ void Behavior::tick(const ros::Time& now, const ros::Time& stamp) {
     return;
   }
   for (auto& s : spaces_) {
-    if (!s->enabled) continue;
+    if (!s->enabled || !s->published) continue;
     std::string why;
     if (!publishable(*s, &why)) {
       ++bad_votes_;
@@ -96,6 +116,35 @@ void Behavior::tick(const ros::Time& now, const ros::Time& stamp) {
     s->pub.publish(msg);
     ++published_;
   }
+  if (grid_) publishGrid(stamp);
+}
+
+void Behavior::publishGrid(const ros::Time& stamp) {
+  damn_msgs::VoteGrid msg;
+  std::size_t size = 1;
+  for (const Space* a : grid_->axes) {
+    if (!a->enabled) return;  // vote() switched an axis off: no grid this cycle
+    damn_msgs::VoteAxis axis;
+    axis.name = a->name;
+    axis.min = static_cast<float>(a->min);
+    axis.max = static_cast<float>(a->max);
+    axis.count = static_cast<std::uint32_t>(a->count);
+    msg.axes.push_back(axis);
+    size *= a->values.size();
+  }
+  std::string why;
+  if (!publishable(grid_->votes, size, &why)) {
+    ++bad_votes_;
+    NODELET_ERROR_THROTTLE(1.0, "behavior '%s' computed bad votes for the grid '%s' (%s): not published",
+                           behaviorName().c_str(), grid_->name.c_str(), why.c_str());
+    return;
+  }
+  msg.header.stamp = stamp;
+  msg.behavior = behaviorName();
+  msg.votes = grid_->votes;
+  msg.lifetime = ros::Duration(lifetime_);
+  grid_->pub.publish(msg);
+  ++published_;
 }
 
 void Behavior::diagnoseBase(diagnostic_updater::DiagnosticStatusWrapper& stat) {

@@ -3,6 +3,7 @@
 #include <pluginlib/class_list_macros.hpp>
 
 #include <cmath>
+#include <string>
 
 #include "damn_behaviors/behavior.h"
 #include "damn_behaviors/limit_turn.h"
@@ -26,6 +27,11 @@ class LimitTurnNodelet : public Behavior {
     // The whole speed space, reverse too: lateral acceleration grows with speed squared
     // whichever way the vehicle drives.
     speed_ = &addSpace(drive_.speedSpace());
+    // ~coupled_space: "" = 1-D votes on turn and speed; else one VoteGrid turn x speed for the
+    // coupled arbiter of that space (e.g. drive).
+    std::string coupled;
+    readParam(pnh, "coupled_space", &coupled);
+    if (!coupled.empty()) grid_ = &addGrid(coupled, {turn_, speed_});
     vehicle_.subscribe(nh, reporter());
   }
 
@@ -36,6 +42,10 @@ class LimitTurnNodelet : public Behavior {
     const double speed_now = drive_.differential()
                                  ? std::abs(vehicle_.speed()) + std::abs(vehicle_.yawRate()) * drive_.half_track
                                  : vehicle_.speed();
+    if (grid_) {
+      limitCoupledVotes(p_, turn_->values, speed_->values, turn_now, &grid_->votes, drive_);
+      return true;
+    }
     limitTurnVotes(p_, turn_->values, speed_now, turn_now, &turn_->votes, drive_);
     limitSpeedVotes(p_, speed_->values, turn_now, &speed_->votes, drive_);
     return true;
@@ -44,6 +54,7 @@ class LimitTurnNodelet : public Behavior {
   LimitTurnParams p_;
   damn_common::DriveModel drive_;  // ~drive/type, ~drive/half_track
   Space *turn_ = nullptr, *speed_ = nullptr;
+  Grid* grid_ = nullptr;  // ~coupled_space set: the votes are this grid
   damn_common::VehicleState vehicle_;
 };
 

@@ -43,6 +43,11 @@ class ObstacleAvoidanceNodelet : public Behavior {
     drive_ = damn_common::readDriveModel(pnh);
     turn_ = &addSpace(drive_.turnSpace());
     speed_ = &addSpace(drive_.speedSpace());
+    // ~coupled_space: "" = 1-D votes on turn and speed; else one VoteGrid turn x speed for the
+    // coupled arbiter of that space (e.g. drive): each arc's speeds judged by its own free distance.
+    std::string coupled;
+    readParam(pnh, "coupled_space", &coupled);
+    if (!coupled.empty()) grid_ = &addGrid(coupled, {turn_, speed_});
     // The arcs of the turn options (a differential drive's ends are turns in place).
     drive_.curvatures(turn_->values, &curvatures_);
     voter_ = std::make_unique<ArcVoter>(arc_, votes_, back_up_);
@@ -89,7 +94,8 @@ class ObstacleAvoidanceNodelet : public Behavior {
                               fence_.mapFrame().c_str(), sources_.baseFrame().c_str(), error.c_str());
     }
     const auto t0 = damn_common::CycleStats::Clock::now();
-    voter_->vote(base_points_, now.toSec(), motion(), curvatures_, speed_->values, &turn_->votes, &speed_->votes);
+    voter_->vote(base_points_, now.toSec(), motion(), curvatures_, speed_->values, &turn_->votes, &speed_->votes,
+                 grid_ ? &grid_->votes : nullptr);
     eval_ms_ = 1e-3 * std::chrono::duration<double, std::micro>(damn_common::CycleStats::Clock::now() - t0).count();
     return true;
   }
@@ -120,6 +126,7 @@ class ObstacleAvoidanceNodelet : public Behavior {
   ObstacleMemoryParams memory_params_;
   ObstacleSources sources_;  // every topic in ~clouds and ~scans
   Space *turn_ = nullptr, *speed_ = nullptr;
+  Grid* grid_ = nullptr;            // ~coupled_space set: the votes are this grid
   damn_common::DriveModel drive_;   // ~drive/type, ~drive/half_track
   std::vector<double> curvatures_;  // 1/m, of turn_'s options
   std::unique_ptr<ArcVoter> voter_;

@@ -18,6 +18,7 @@ void readArcVoteParams(const ros::NodeHandle& pnh, ArcEvaluatorParams* arc, Obst
   readParam(pnh, "decel", &votes->decel);
   readParam(pnh, "min_distance", &votes->min_distance);
   readParam(pnh, "clear_distance", &votes->clear_distance);
+  readParam(pnh, "latency", &votes->latency);
   readParam(pnh, "back_up/enabled", &back_up->enabled);
   readParam(pnh, "back_up/speed", &back_up->speed);
   readParam(pnh, "back_up/stuck_time", &back_up->stuck_time);
