@@ -68,6 +68,16 @@ class TestRunClaimsSummary(unittest.TestCase):
         self.assertEqual(rows[('damn', '0.75 / 0.25')], ['3/3 (100%)', '0', '40.0', '0.50', '0.000', '-', '-'])
         self.assertTrue(os.path.isfile(os.path.join(self.dir, 'damn_oa75', 'batch.png')))
 
+    def test_coupled_rows_beside_the_independent_ones(self):
+        # --arbitration independent coupled: the coupled arbiter's batch in <mode>_<weights>_coupled.
+        self.write('damn_oa75', [result(True, 0, 30.0, 0.5), result(False, 0, None, 0.2)])
+        self.write('damn_oa75_coupled', [result(True, 0, 20.0, 0.4), result(True, 0, 26.0, 0.6)])
+        rows = self.table('--generate', '2', '--modes', 'damn', '--weights', 'oa75', '--arbitration', 'independent',
+                          'coupled', '--coupled-config', os.path.join(self.dir, 'unused_coupled.yaml'))
+        self.assertEqual(rows[('damn', '0.75 / 0.25')][:3], ['1/2 (50%)', '0', '30.0'])
+        self.assertEqual(rows[('damn (coupled)', '0.75 / 0.25')][:4], ['2/2 (100%)', '0', '23.0', '0.50'])
+        self.assertTrue(os.path.isfile(os.path.join(self.dir, 'damn_oa75_coupled', 'batch.png')))
+
     def test_no_runs_prints_no_rate(self):
         rows = self.table('--generate', '0', '--modes', 'damn', '--weights', 'oa75')
         self.assertEqual(rows[('damn', '0.75 / 0.25')], ['-', '0', '-', '-', '-', '-', '-'])
