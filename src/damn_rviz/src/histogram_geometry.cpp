@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "damn_rviz/grid_fan_geometry.h"
+
 namespace damn_rviz {
 
 namespace {
@@ -39,6 +41,7 @@ void addQuad(const Vec3& p, const Vec3& across, double half_width, double z0, do
 }  // namespace
 
 std::string validateState(const damn_msgs::ArbiterState& s) {
+  if (isGridState(s)) return validateGridState(s);
   const std::size_t n = s.combined.size();
   if (n == 0) return "no votes (combined is empty)";
   if (n < 2) return "only one option (combined has 1 value)";
@@ -87,6 +90,7 @@ Vec3 candidatePoint(const VoteHistogramSettings& st, Layout layout, double min, 
 }
 
 void buildScene(const damn_msgs::ArbiterState& s, const VoteHistogramSettings& st, HistogramScene* out) {
+  if (isGridState(s)) return buildGridScene(s, st, out);
   *out = HistogramScene();
   const std::size_t n = s.combined.size();
   const Layout layout = effectiveLayout(st.layout, s.space);

@@ -12,6 +12,7 @@
 #include <pluginlib/class_list_macros.hpp>
 
 #include "damn_rviz/display_frame.h"
+#include "damn_rviz/grid_fan_geometry.h"
 #include "damn_rviz/vote_histogram_visual.h"
 
 namespace damn_rviz {
@@ -276,7 +277,10 @@ void VoteHistogramDisplay::updateSettings() {
 }
 
 void VoteHistogramDisplay::updateVisibility() {
-  const Layout layout = effectiveLayout(settings_.layout, last_space_.empty() ? "turn" : last_space_);
+  const bool grid = last_ && isGridState(*last_);  // drawn as arcs: the Arcs properties apply
+  const Layout layout = grid && settings_.layout == Layout::kAuto
+                            ? Layout::kArcs
+                            : effectiveLayout(settings_.layout, last_space_.empty() ? "turn" : last_space_);
   arc_length_property_->setHidden(layout != Layout::kArcs);
   axis_width_property_->setHidden(layout != Layout::kAxis);
   axis_distance_property_->setHidden(layout != Layout::kAxis);
@@ -301,18 +305,38 @@ void VoteHistogramDisplay::processMessage(const damn_msgs::ArbiterState::ConstPt
   const auto t0 = std::chrono::steady_clock::now();
   Ogre::Vector3 position;
   Ogre::Quaternion orientation;
-  const Accept accept = acceptMessage(this, context_, msg->header, validateState(*msg), &position, &orientation);
+  std::string error = validateState(*msg);
+  if (error.empty() && isGridState(*msg)) error = gridLayoutError(*msg, settings_.layout);
+  const Accept accept = acceptMessage(this, context_, msg->header, error, &position, &orientation);
   if (accept == Accept::kInvalid) {  // never hand OGRE a bad message: show nothing
     visual_->clear();
     last_.reset();
   }
   if (accept != Accept::kOk) return;
-  setStatus(rviz::StatusProperty::Ok, "Message",
-            QString("space '%1', %2 options, %3 behaviors")
-                .arg(msg->space.c_str())
-                .arg(msg->combined.size())
-                .arg(msg->behaviors.size()));
-  if (msg->valid)
+  if (isGridState(*msg)) {
+    const damn_msgs::VoteAxis &a0 = msg->axes[0], &a1 = msg->axes[1];
+    setStatus(rviz::StatusProperty::Ok, "Message",
+              QString("space '%1', %2 x %3 options (%4 x %5), %6 behaviors")
+                  .arg(msg->space.c_str())
+                  .arg(a0.count)
+                  .arg(a1.count)
+                  .arg(a0.name.c_str(), a1.name.c_str())
+                  .arg(msg->behaviors.size()));
+  } else {
+    setStatus(rviz::StatusProperty::Ok, "Message",
+              QString("space '%1', %2 options, %3 behaviors")
+                  .arg(msg->space.c_str())
+                  .arg(msg->combined.size())
+                  .arg(msg->behaviors.size()));
+  }
+  if (msg->valid && isGridState(*msg))
+    setStatus(rviz::StatusProperty::Ok, "Command",
+              QString("k=%1 %2, v=%3 %4")
+                  .arg(msg->commands[0], 0, 'f', 4)
+                  .arg(unitOf(msg->axes[0].name).c_str())
+                  .arg(msg->commands[1], 0, 'f', 2)
+                  .arg(unitOf(msg->axes[1].name).c_str()));
+  else if (msg->valid)
     setStatus(rviz::StatusProperty::Ok, "Command", QString("%1 %2").arg(msg->command).arg(unitOf(msg->space).c_str()));
   else
     setStatus(rviz::StatusProperty::Warn, "Command", QString("no valid command: ") + msg->reason.c_str());
@@ -347,6 +371,14 @@ void VoteHistogramDisplay::processMessage(const damn_msgs::ArbiterState::ConstPt
 
 void VoteHistogramDisplay::render() {
   if (!visual_ || !last_) return;
+  // The Layout property may have changed since the grid state was accepted.
+  const std::string error = isGridState(*last_) ? gridLayoutError(*last_, settings_.layout) : "";
+  if (!error.empty()) {
+    visual_->clear();
+    setStatus(rviz::StatusProperty::Error, "Message", QString::fromStdString(error));
+    context_->queueRender();
+    return;
+  }
   buildScene(*last_, settings_, &scene_);
   visual_->update(scene_, settings_);
   context_->queueRender();

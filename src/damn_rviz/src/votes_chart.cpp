@@ -1,5 +1,6 @@
 #include "damn_rviz/votes_chart.h"
 
+#include <QImage>
 #include <QPainter>
 #include <QPainterPath>
 
@@ -49,6 +50,7 @@ bool VotesChart::setData(const VotesChartData& data, const VotesChartSettings& s
 void VotesChart::clear(const QString& text) {
   has_data_ = false;
   data_ = VotesChartData();
+  command_pixel_ = QPointF(-1.0, -1.0);
   placeholder_ = text;
   update();
 }
@@ -66,6 +68,14 @@ void VotesChart::paintEvent(QPaintEvent*) {
   p.setRenderHint(QPainter::Antialiasing, true);
   const VotesChartData& d = data_;
   const std::size_t n = d.combined.size();
+  if (isGrid(d)) {
+    paintGrid(p);
+    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    ++paints_;
+    paint_sum_ms_ += ms;
+    paint_max_ms_ = std::max(paint_max_ms_, ms);
+    return;
+  }
 
   std::vector<Row> rows;
   for (std::size_t i = 0; i < d.behaviors.size(); ++i) {
@@ -182,6 +192,79 @@ void VotesChart::paintEvent(QPaintEvent*) {
   ++paints_;
   paint_sum_ms_ += ms;
   paint_max_ms_ = std::max(paint_max_ms_, ms);
+}
+
+void VotesChart::paintGrid(QPainter& p) {
+  const VotesChartData& d = data_;
+  const QFontMetrics fm = p.fontMetrics();
+  const ChartAxis &a0 = d.axes[0], &a1 = d.axes[1];
+  const int margin = 6;
+  const double left = margin + fm.horizontalAdvance("-1.0") + 6;
+  const double top = margin + fm.height() + 4;
+  const double width = std::max(10.0, this->width() - left - margin);
+  const double height = std::max(10.0, this->height() - top - 2 * fm.height() - 10);
+
+  p.setPen(QColor(20, 20, 20));
+  p.drawText(QRectF(left, margin, width, fm.height()), Qt::AlignLeft | Qt::AlignVCenter,
+             fm.elidedText(QString::fromStdString(gridTitle(d)), Qt::ElideRight, static_cast<int>(width)));
+
+  // The grid, one pixel per pair, scaled without smoothing so every pair stays a sharp cell.
+  const GridImage g = gridImage(d, settings_);
+  QImage img(static_cast<int>(g.width), static_cast<int>(g.height), QImage::Format_RGB32);
+  for (std::size_t r = 0; r < g.height; ++r)
+    for (std::size_t c = 0; c < g.width; ++c) {
+      const Color& col = g.pixels[r * g.width + c];
+      img.setPixel(static_cast<int>(c), static_cast<int>(r), toQColor(col).rgb());
+    }
+  const QRectF area(left, top, width, height);
+  p.setRenderHint(QPainter::SmoothPixmapTransform, false);
+  p.drawImage(area, img);
+  p.setPen(QPen(QColor(120, 120, 120), 1));
+  p.setBrush(Qt::NoBrush);
+  p.drawRect(area);
+
+  // Ticks: turn (across) at min, 0 and max, speed (up) at min, 0 and max.
+  p.setPen(QColor(60, 60, 60));
+  auto at = [&](double v0, double v1) { return gridPixel(d, settings_, v0, v1, left, top, width, height); };
+  std::vector<double> t0{a0.min, a0.max}, t1{a1.min, a1.max};
+  if (a0.min < 0 && a0.max > 0) t0.push_back(0.0);
+  if (a1.min < 0 && a1.max > 0) t1.push_back(0.0);
+  const double below = top + height;
+  for (double v : t0) {
+    const double x = at(v, a1.min).x;
+    p.drawLine(QPointF(x, below), QPointF(x, below + 3));
+    QString label = number(v);
+    if (a0.name == "turn" && v == a0.max) label += " left";
+    if (a0.name == "turn" && v == a0.min) label += " right";
+    const double w = fm.horizontalAdvance(label);
+    p.drawText(QPointF(std::max(0.0, std::min(x - w / 2, this->width() - w - 1.0)), below + 4 + fm.ascent()), label);
+  }
+  for (double v : t1) {
+    const double y = at(a0.min, v).y;
+    p.drawLine(QPointF(left - 3, y), QPointF(left, y));
+    p.drawText(QRectF(0, y - fm.height() / 2.0, left - 4, fm.height()), Qt::AlignRight | Qt::AlignVCenter, number(v));
+  }
+  const QString names = QString::fromStdString(a0.name + (a0.unit.empty() ? "" : " " + a0.unit) + " across, " +
+                                               a1.name + (a1.unit.empty() ? "" : " " + a1.unit) + " up");
+  p.drawText(QRectF(left, below + 4 + fm.height(), width, fm.height()), Qt::AlignHCenter | Qt::AlignVCenter, names);
+
+  // The command: a cross-hair over the whole grid and a ring around it (dark outline, so it
+  // reads on every palette colour).
+  command_pixel_ = QPointF(-1.0, -1.0);
+  if (d.valid) {
+    // On a pixel centre: the 1-px cross-hair stays crisp (not blended with its neighbours).
+    const PixelPoint c = at(d.commands[0], d.commands[1]);
+    const QPointF px(std::floor(c.x), std::floor(c.y)), cp(px.x() + 0.5, px.y() + 0.5);
+    const QColor mc = toQColor(settings_.grid_marker_color);
+    p.setPen(QPen(mc, 1));
+    p.drawLine(QPointF(left, cp.y()), QPointF(left + width, cp.y()));
+    p.drawLine(QPointF(cp.x(), top), QPointF(cp.x(), top + height));
+    p.setPen(QPen(QColor(0, 0, 0), 3.5));
+    p.drawEllipse(cp, 6, 6);
+    p.setPen(QPen(mc, 1.5));
+    p.drawEllipse(cp, 6, 6);
+    command_pixel_ = px;
+  }
 }
 
 }  // namespace damn_rviz

@@ -10,9 +10,44 @@ namespace {
 bool allFinite(const std::vector<double>& v) {
   return std::all_of(v.begin(), v.end(), [](double x) { return std::isfinite(x); });
 }
+
+std::string checkGridData(const VotesChartData& d) {
+  if (d.axes.size() != 2)
+    return "coupled state with " + std::to_string(d.axes.size()) + " axes: only 2 (turn x speed) can be shown";
+  for (const ChartAxis& a : d.axes) {
+    if (!std::isfinite(a.min) || !std::isfinite(a.max)) return "axis '" + a.name + "': min or max is NaN or Inf";
+    if (!(a.min < a.max)) return "axis '" + a.name + "': min must be < max";
+    if (a.count < 2) return "axis '" + a.name + "': count must be >= 2";
+  }
+  const std::size_t n = d.axes[0].count * d.axes[1].count;
+  auto size = [&](const char* what, std::size_t got) {
+    return std::string(what) + " has " + std::to_string(got) + " values, the grid " + std::to_string(n);
+  };
+  if (d.combined.size() != n) return size("combined", d.combined.size());
+  if (d.smoothed.size() != n) return size("smoothed", d.smoothed.size());
+  if (!d.vetoed.empty() && d.vetoed.size() != n) return size("vetoed", d.vetoed.size());
+  if (!allFinite(d.combined)) return "combined contains NaN or Inf";
+  if (!allFinite(d.smoothed)) return "smoothed contains NaN or Inf";
+  if (d.valid) {
+    if (d.commands.size() != 2) return "commands has " + std::to_string(d.commands.size()) + " values, axes 2";
+    if (!allFinite(d.commands)) return "commands contain NaN or Inf";
+    if (d.peak_index < 0 || static_cast<std::size_t>(d.peak_index) >= n) return "peak_index out of range";
+  }
+  for (const ChartBehavior& b : d.behaviors) {
+    if (b.votes.size() != n)
+      return "behavior '" + b.name + "' has " + std::to_string(b.votes.size()) + " votes, the grid " +
+             std::to_string(n);
+    if (!allFinite(b.votes)) return "votes of behavior '" + b.name + "' contain NaN or Inf";
+    if (!std::isfinite(b.weight)) return "weight of behavior '" + b.name + "' is NaN or Inf";
+    if (!std::isfinite(b.age)) return "age of behavior '" + b.name + "' is NaN or Inf";
+  }
+  return "";
+}
+
 }  // namespace
 
 std::string checkChartData(const VotesChartData& d) {
+  if (isGrid(d)) return checkGridData(d);
   const std::size_t n = d.combined.size();
   if (n == 0) return "no votes (combined is empty)";
   if (n < 2) return "only one option (combined has 1 value)";
@@ -49,6 +84,51 @@ double chartX(const VotesChartSettings& s, double min, double max, double v, dou
   double f = (v - min) / (max - min);
   if (s.reverse_axis) f = 1.0 - f;
   return left + f * width;
+}
+
+GridImage gridImage(const VotesChartData& d, const VotesChartSettings& s) {
+  GridImage img;
+  img.width = d.axes[0].count;
+  img.height = d.axes[1].count;
+  img.pixels.resize(img.width * img.height);
+  for (std::size_t i = 0; i < img.width; ++i) {
+    const std::size_t col = s.reverse_axis ? img.width - 1 - i : i;
+    for (std::size_t j = 0; j < img.height; ++j) {
+      const std::size_t k = i * img.height + j;
+      const std::size_t row = img.height - 1 - j;
+      img.pixels[row * img.width + col] =
+          !d.vetoed.empty() && d.vetoed[k] ? s.grid_vetoed_color : voteColor(s.palette, d.smoothed[k]);
+    }
+  }
+  return img;
+}
+
+PixelPoint gridPixel(const VotesChartData& d, const VotesChartSettings& s, double v0, double v1, double left,
+                     double top, double width, double height) {
+  const ChartAxis &a0 = d.axes[0], &a1 = d.axes[1];
+  double f0 = (v0 - a0.min) / (a0.max - a0.min) * static_cast<double>(a0.count - 1);  // option index
+  if (s.reverse_axis) f0 = static_cast<double>(a0.count - 1) - f0;
+  const double f1 = (v1 - a1.min) / (a1.max - a1.min) * static_cast<double>(a1.count - 1);
+  PixelPoint p;
+  p.x = left + (f0 + 0.5) * width / static_cast<double>(a0.count);
+  p.y = top + height - (f1 + 0.5) * height / static_cast<double>(a1.count);
+  return p;
+}
+
+std::string gridTitle(const VotesChartData& d) {
+  std::string t = "smoothed (" + d.mode + ")  ";
+  if (!d.valid) return t + "no valid command: " + d.reason;
+  const ChartAxis &a0 = d.axes[0], &a1 = d.axes[1];
+  const std::size_t n1 = a1.count;
+  const std::size_t pi = static_cast<std::size_t>(d.peak_index) / n1, pj = static_cast<std::size_t>(d.peak_index) % n1;
+  auto value = [](const ChartAxis& a, std::size_t i) {
+    return a.min + (a.max - a.min) * static_cast<double>(i) / static_cast<double>(a.count - 1);
+  };
+  char buf[200];
+  std::snprintf(buf, sizeof(buf), "k=%.4g%s%s, v=%.3g%s%s (peak %.4g, %.3g)", d.commands[0], a0.unit.empty() ? "" : " ",
+                a0.unit.c_str(), d.commands[1], a1.unit.empty() ? "" : " ", a1.unit.c_str(), value(a0, pi),
+                value(a1, pj));
+  return t + buf;
 }
 
 int argMax(const std::vector<double>& v) {

@@ -189,8 +189,9 @@ void VotesPanel::showError(const std::string& error) {
 }
 
 void VotesPanel::showData(const VotesChartData& data) {
-  chart_settings_.reverse_axis = data.space == "turn";  // hard left on the left, as in the paper
-  if (!chart_->setData(data, chart_settings_)) {        // cannot happen: checked by chartDataFromState
+  // Hard left on the left, as in the paper (a grid: its turn axis).
+  chart_settings_.reverse_axis = isGrid(data) ? data.axes[0].name == "turn" : data.space == "turn";
+  if (!chart_->setData(data, chart_settings_)) {  // cannot happen: checked by chartDataFromState
     showError(checkChartData(data));
     return;
   }
@@ -199,19 +200,35 @@ void VotesPanel::showData(const VotesChartData& data) {
                      .arg(QString::fromStdString(data.mode),
                           data.weight_set.empty() ? QString("(none)")
                                                   : QString("'%1'").arg(QString::fromStdString(data.weight_set)));
-  info += data.valid ? QString("command %1 %2").arg(data.command, 0, 'g', 4).arg(QString::fromStdString(data.unit))
-                     : QString("no valid command: %1").arg(QString::fromStdString(data.reason));
+  if (data.valid && isGrid(data))
+    info += QString("command k=%1 %2, v=%3 %4")
+                .arg(data.commands[0], 0, 'g', 4)
+                .arg(QString::fromStdString(data.axes[0].unit))
+                .arg(data.commands[1], 0, 'g', 4)
+                .arg(QString::fromStdString(data.axes[1].unit));
+  else
+    info += data.valid ? QString("command %1 %2").arg(data.command, 0, 'g', 4).arg(QString::fromStdString(data.unit))
+                       : QString("no valid command: %1").arg(QString::fromStdString(data.reason));
   info_label_->setText(info);
   bool same = data.behaviors.size() == row_order_.size();
   for (std::size_t i = 0; same && i < data.behaviors.size(); ++i) same = data.behaviors[i].name == row_order_[i];
   if (!same) rebuildRows(data);
   updateRows(data);
-  logStatus("ok: space " + data.space + ", " + std::to_string(data.combined.size()) + " options, " +
-            std::to_string(data.behaviors.size()) + " behaviors");
+  const std::string options = isGrid(data)
+                                  ? std::to_string(data.axes[0].count) + " x " + std::to_string(data.axes[1].count) +
+                                        " options (" + data.axes[0].name + " x " + data.axes[1].name + ")"
+                                  : std::to_string(data.combined.size()) + " options";
+  logStatus("ok: space " + data.space + ", " + options + ", " + std::to_string(data.behaviors.size()) + " behaviors");
   ++states_;
   if (states_ == 50 || states_ % 1000 == 0)
     ROS_INFO_NAMED("damn_rviz", "VotesPanel '%s': paint time %.3f ms mean, %.3f ms max over %zu paints (%zu states)",
                    qPrintable(getName()), chart_->paintMeanMs(), chart_->paintMaxMs(), chart_->paintCount(), states_);
+  // A grid: where the command is marked on the screen, so a screenshot test can look there.
+  if (isGrid(data) && states_ == 50 && chart_->commandPixel().x() >= 0) {
+    const QPoint g = chart_->mapToGlobal(chart_->commandPixel().toPoint());
+    ROS_INFO_NAMED("damn_rviz", "VotesPanel '%s': command marked at screen (%d, %d)", qPrintable(getName()), g.x(),
+                   g.y());
+  }
 }
 
 void VotesPanel::clearRows() {

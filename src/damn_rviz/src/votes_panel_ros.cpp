@@ -33,6 +33,9 @@ std::string chartDataFromState(const damn_msgs::ArbiterState& s, VotesChartData*
     c.votes.assign(b.votes.begin(), b.votes.end());
     d.behaviors.push_back(std::move(c));
   }
+  for (const damn_msgs::VoteAxis& a : s.axes)
+    d.axes.push_back(ChartAxis{a.name, unitOf(a.name), a.min, a.max, a.count});
+  d.commands.assign(s.commands.begin(), s.commands.end());
   return checkChartData(d);
 }
 

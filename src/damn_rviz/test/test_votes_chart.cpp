@@ -182,3 +182,142 @@ TEST(ChartAxis, TurnIsReversedLikeThePaper) {
   EXPECT_EQ(argMax({}), -1);
   EXPECT_EQ(argMax({0.1, 0.5, 0.5}), 1);
 }
+
+namespace {
+
+// A coupled state, 81 turn x 61 speed, one peak at (k 0.05, v 2.0) = (i 50, j 30); pair
+// (0, 0) vetoed.
+damn_msgs::ArbiterState coupled() {
+  damn_msgs::ArbiterState s;
+  s.space = "drive";
+  s.mode = "damn";
+  s.min = -0.2f;
+  s.max = 0.2f;
+  damn_msgs::VoteAxis turn, speed;
+  turn.name = "turn";
+  turn.min = -0.2f;
+  turn.max = 0.2f;
+  turn.count = 81;
+  speed.name = "speed";
+  speed.min = -1.f;
+  speed.max = 5.f;
+  speed.count = 61;
+  s.axes = {turn, speed};
+  for (int i = 0; i < 81; ++i)
+    for (int j = 0; j < 61; ++j)
+      s.combined.push_back(
+          static_cast<float>(2 * std::exp(-std::pow((i - 50) / 8.0, 2) - std::pow((j - 30) / 8.0, 2)) - 1));
+  s.smoothed = s.combined;
+  s.vetoed.assign(s.combined.size(), 0);
+  s.vetoed[0] = 1;
+  damn_msgs::BehaviorState b;
+  b.name = "obstacle_avoidance";
+  b.weight = 0.75f;
+  b.active = true;
+  b.age = 0.05;
+  b.votes = s.combined;
+  s.behaviors = {b};
+  s.valid = true;
+  s.peak_index = 50 * 61 + 30;
+  s.commands = {0.05, 2.0};
+  s.command = 0.05;
+  return s;
+}
+
+bool sameColor(const Color& a, const Color& b) {
+  return std::fabs(a.r - b.r) < 1e-6 && std::fabs(a.g - b.g) < 1e-6 && std::fabs(a.b - b.b) < 1e-6;
+}
+
+}  // namespace
+
+TEST(GridChart, CoupledStateConverts) {
+  VotesChartData d;
+  ASSERT_EQ(chartDataFromState(coupled(), &d), "");
+  ASSERT_TRUE(isGrid(d));
+  ASSERT_EQ(d.axes.size(), 2u);
+  EXPECT_EQ(d.axes[0].name, "turn");
+  EXPECT_EQ(d.axes[0].unit, "1/m");
+  EXPECT_EQ(d.axes[1].unit, "m/s");
+  EXPECT_EQ(d.axes[1].count, 61u);
+  EXPECT_EQ(d.commands, (std::vector<double>{0.05, 2.0}));
+  EXPECT_EQ(d.smoothed.size(), 4941u);
+  EXPECT_EQ(gridTitle(d), "smoothed (damn)  k=0.05 1/m, v=2 m/s (peak 0.05, 2)");
+  d.valid = false;
+  d.reason = "every option vetoed";
+  EXPECT_EQ(gridTitle(d), "smoothed (damn)  no valid command: every option vetoed");
+}
+
+TEST(GridChart, BadGridsAreRefused) {
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  VotesChartData d;
+  damn_msgs::ArbiterState s = coupled();
+  s.smoothed[17] = nan;
+  EXPECT_EQ(chartDataFromState(s, &d), "smoothed contains NaN or Inf");
+  s = coupled();
+  s.combined.pop_back();
+  EXPECT_EQ(chartDataFromState(s, &d), "combined has 4940 values, the grid 4941");
+  s = coupled();
+  s.commands[0] = nan;
+  EXPECT_EQ(chartDataFromState(s, &d), "commands contain NaN or Inf");
+  s = coupled();
+  s.axes.resize(1);
+  EXPECT_NE(chartDataFromState(s, &d).find("with 1 axes"), std::string::npos);
+  s = coupled();
+  s.behaviors[0].age = nan;
+  EXPECT_EQ(chartDataFromState(s, &d), "age of behavior 'obstacle_avoidance' is NaN or Inf");
+  // The chart's own check of the plain struct.
+  ASSERT_EQ(chartDataFromState(coupled(), &d), "");
+  d.axes[1].count = 60;
+  EXPECT_EQ(checkChartData(d), "combined has 4941 values, the grid 4860");
+  ASSERT_EQ(chartDataFromState(coupled(), &d), "");
+  d.commands.pop_back();
+  EXPECT_EQ(checkChartData(d), "commands has 1 values, axes 2");
+  d.axes.push_back(d.axes[0]);
+  EXPECT_NE(checkChartData(d).find("with 3 axes"), std::string::npos);
+}
+
+TEST(GridChart, ImageHasTurnAcrossSpeedUpVetoedDark) {
+  VotesChartData d;
+  ASSERT_EQ(chartDataFromState(coupled(), &d), "");
+  VotesChartSettings s;
+  GridImage g = gridImage(d, s);
+  ASSERT_EQ(g.width, 81u);
+  ASSERT_EQ(g.height, 61u);
+  ASSERT_EQ(g.pixels.size(), 81u * 61u);
+  auto pixel = [&](std::size_t col, std::size_t row) { return g.pixels[row * g.width + col]; };
+  // Not reversed: turn i is column i, speed j is row 60 - j (fast at the top).
+  EXPECT_TRUE(sameColor(pixel(50, 30), voteColor(s.palette, 1.0)));
+  EXPECT_TRUE(sameColor(pixel(0, 60), s.grid_vetoed_color));  // pair (0, 0)
+  EXPECT_TRUE(sameColor(pixel(3, 60 - 7), voteColor(s.palette, d.smoothed[3 * 61 + 7])));
+  // Reversed (turn: hard left on the left): turn i is column 80 - i.
+  s.reverse_axis = true;
+  s.palette = Palette::kJet;
+  g = gridImage(d, s);
+  EXPECT_TRUE(sameColor(pixel(30, 30), voteColor(Palette::kJet, 1.0)));
+  EXPECT_TRUE(sameColor(pixel(80, 60), s.grid_vetoed_color));
+  EXPECT_TRUE(sameColor(pixel(80 - 3, 60 - 7), voteColor(Palette::kJet, d.smoothed[3 * 61 + 7])));
+}
+
+TEST(GridChart, CommandPixelAtItsCellCentre) {
+  VotesChartData d;
+  ASSERT_EQ(chartDataFromState(coupled(), &d), "");
+  VotesChartSettings s;  // (the axes are float32: 1e-4 px)
+  // An 81 x 61 image drawn 1:1 at (10, 20): option (i, j) is the pixel centre (10 + i + 0.5, 20 + 60 - j + 0.5).
+  PixelPoint p = gridPixel(d, s, 0.05, 2.0, 10, 20, 81, 61);
+  EXPECT_NEAR(p.x, 10 + 50.5, 1e-4);
+  EXPECT_NEAR(p.y, 20 + 30.5, 1e-4);
+  p = gridPixel(d, s, -0.2, -1.0, 10, 20, 81, 61);  // first pair: left, bottom
+  EXPECT_NEAR(p.x, 10.5, 1e-4);
+  EXPECT_NEAR(p.y, 20 + 60.5, 1e-4);
+  p = gridPixel(d, s, 0.2, 5.0, 10, 20, 81, 61);  // last pair: right, top
+  EXPECT_NEAR(p.x, 10 + 80.5, 1e-4);
+  EXPECT_NEAR(p.y, 20.5, 1e-4);
+  // Reversed and scaled x2: hard left (0.2) on the left; between options interpolates.
+  s.reverse_axis = true;
+  p = gridPixel(d, s, 0.2, 5.0, 0, 0, 162, 122);
+  EXPECT_NEAR(p.x, 1.0, 1e-4);
+  EXPECT_NEAR(p.y, 1.0, 1e-4);
+  p = gridPixel(d, s, 0.0525, 2.05, 0, 0, 162, 122);  // half an option past (50, 30)
+  EXPECT_NEAR(p.x, (80 - 50.5 + 0.5) * 2, 1e-4);
+  EXPECT_NEAR(p.y, 122 - (30.5 + 0.5) * 2, 1e-4);
+}

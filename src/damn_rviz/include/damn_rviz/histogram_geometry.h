@@ -38,6 +38,7 @@ struct HistogramScene {
 };
 
 // "" if the state can be drawn, else why not (empty votes, NaN/Inf, sizes that disagree, ...).
+// A coupled state (with `axes`) is checked by validateGridState() (grid_fan_geometry.h).
 std::string validateState(const damn_msgs::ArbiterState& state);
 
 // Layout actually used for a space: kAuto -> arcs for "turn", axis otherwise.
@@ -46,7 +47,7 @@ Layout effectiveLayout(Layout layout, const std::string& space);
 // Unit shown after command values: "1/m" for turn, "m/s" for speed, "" otherwise.
 std::string unitOf(const std::string& space);
 
-// Builds the scene of a state that passed validateState().
+// Builds the scene of a state that passed validateState(); a coupled state's by buildGridScene().
 void buildScene(const damn_msgs::ArbiterState& state, const VoteHistogramSettings& settings, HistogramScene* out);
 
 // Point at distance s along the candidate of command value v (arcs: curvature v, arc length s;

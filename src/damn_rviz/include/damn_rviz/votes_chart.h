@@ -2,7 +2,8 @@
 // The VotesPanel's chart (the paper's Figure 2 layout): one row per behavior (its votes,
 // weight and desired command), then the combined votes (c) and the smoothed votes with the
 // chosen command (d), against the command axis. Paints only from a VotesChartData that
-// passed checkChartData(); no ROS. Paint time is measured for the panel's log.
+// passed checkChartData(); no ROS. A coupled (2-D) state is painted as an image of the fused
+// grid with the command marked (paintGrid). Paint time is measured for the panel's log.
 #include <QWidget>
 
 #include <cstddef>
@@ -27,6 +28,9 @@ class VotesChart : public QWidget {
   double paintMeanMs() const { return paints_ ? paint_sum_ms_ / paints_ : 0.0; }
   double paintMaxMs() const { return paint_max_ms_; }
 
+  // A grid state: where the command's cross-hair was last painted (widget pixels); (-1, -1) if not.
+  QPointF commandPixel() const { return command_pixel_; }
+
   QSize sizeHint() const override { return QSize(400, 320); }
   QSize minimumSizeHint() const override { return QSize(200, 160); }
 
@@ -34,10 +38,14 @@ class VotesChart : public QWidget {
   void paintEvent(QPaintEvent* event) override;
 
  private:
+  // A coupled state: the smoothed grid as an image (turn across, speed up), the command marked.
+  void paintGrid(QPainter& p);
+
   VotesChartData data_;
   VotesChartSettings settings_;
   bool has_data_ = false;
   QString placeholder_;
+  QPointF command_pixel_{-1.0, -1.0};
   std::size_t paints_ = 0;
   double paint_sum_ms_ = 0.0, paint_max_ms_ = 0.0;
 };

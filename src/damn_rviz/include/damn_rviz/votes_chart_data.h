@@ -18,6 +18,14 @@ struct ChartBehavior {
   std::vector<double> votes;  // on the arbiter's grid, same size as combined
 };
 
+// One axis of a coupled arbiter's grid (damn_msgs/VoteAxis).
+struct ChartAxis {
+  std::string name;  // "turn", "speed"
+  std::string unit;  // "1/m", "m/s" or ""
+  double min = 0.0, max = 1.0;
+  std::size_t count = 0;
+};
+
 // One arbitration cycle, the paper's Figure 2: each behavior's votes (a, b), the combined
 // votes (c), the smoothed votes and the interpolated command (d).
 struct VotesChartData {
@@ -34,6 +42,10 @@ struct VotesChartData {
   double command = 0.0;  // interpolated command (valid only)
   std::string reason;    // why not valid
   std::vector<ChartBehavior> behaviors;
+  // A coupled arbiter's grid: 2 axes (turn, speed); the votes above are row-major over them
+  // (the last axis fastest). Empty for a 1-D arbiter.
+  std::vector<ChartAxis> axes;
+  std::vector<double> commands;  // the coupled command, one value per axis (valid only)
 };
 
 struct VotesChartSettings {
@@ -41,10 +53,16 @@ struct VotesChartSettings {
   Color combined_color{1.0f, 0.67f, 0.0f, 1.0f};
   Color smoothed_color{0.0f, 0.67f, 1.0f, 1.0f};
   Color command_color{0.85f, 0.0f, 0.0f, 1.0f};
+  Palette palette = Palette::kRedGreen;                // the grid image's vote colours
+  Color grid_vetoed_color{0.08f, 0.08f, 0.08f, 1.0f};  // vetoed pairs in the grid image
+  Color grid_marker_color{1.0f, 1.0f, 1.0f, 1.0f};     // the command's cross-hair (white: not in the palettes)
 };
 
+inline bool isGrid(const VotesChartData& d) { return !d.axes.empty(); }
+
 // "" if the chart can paint `d`: at least 2 options, sizes agree, everything finite, min < max,
-// peak_index in range when valid. The chart paints nothing (and says why) otherwise.
+// peak_index in range when valid; a grid: 2 axes, sizes = count0 * count1, 2 finite commands. The chart paints nothing
+// (and says why) otherwise.
 std::string checkChartData(const VotesChartData& d);
 
 // Option i's command value.
@@ -52,6 +70,27 @@ double optionValue(const VotesChartData& d, std::size_t i);
 
 // Pixel x of command value v on a chart axis from `left` spanning `width` pixels.
 double chartX(const VotesChartSettings& s, double min, double max, double v, double left, double width);
+
+// A coupled state's smoothed votes as an image: one pixel per pair, the first axis (turn)
+// across (reversed like the 1-D axis with reverse_axis: hard left on the left), the second
+// (speed) up (the top row is the highest speed); palette colours, vetoed pairs dark.
+struct GridImage {
+  std::size_t width = 0, height = 0;
+  std::vector<Color> pixels;  // row-major, top row first
+};
+GridImage gridImage(const VotesChartData& d, const VotesChartSettings& s);
+
+// Pixel position of the pair (v0, v1) on the grid image drawn into the rectangle (left, top,
+// width, height): option values at their cells' centres.
+struct PixelPoint {
+  double x = 0.0, y = 0.0;
+};
+PixelPoint gridPixel(const VotesChartData& d, const VotesChartSettings& s, double v0, double v1, double left,
+                     double top, double width, double height);
+
+// The chart's title of the grid: "smoothed (damn)  k=0.05 1/m, v=2 m/s (peak 0.05, 2)" or
+// "... no valid command: <reason>".
+std::string gridTitle(const VotesChartData& d);
 
 // Index of the largest value (first of equal maxima), -1 if empty.
 int argMax(const std::vector<double>& v);
