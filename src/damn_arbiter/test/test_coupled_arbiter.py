@@ -3,6 +3,12 @@
 either axis, bad input, expiry, veto, set_weights through the mode manager, and the command mux
 driving its one decision."""
 import math
+import os
+import re
+import shutil
+import signal
+import subprocess
+import tempfile
 import threading
 import time
 import unittest
@@ -219,6 +225,42 @@ class TestCoupledArbiter(unittest.TestCase):
         self.assertEqual(c.speed, 0.0)
         type(self).publishing = True
         self.state.after(time.time(), lambda m: m.valid, 3, 'valid again')
+
+    def test_6_a_recorded_bag_replays_exactly(self):
+        """replay_bag re-arbitrates the coupled states of a bag from its VoteGrids and VoteArrays."""
+        tmp = tempfile.mkdtemp(prefix='coupled_bag_')
+        bag = os.path.join(tmp, 'coupled.bag')
+        topics = ['/damn/drive/votes', '/damn/turn/votes', '/damn/speed/votes', '/damn/drive/state']
+        rec = subprocess.Popen(['rosbag', 'record', '-O', bag] + topics, stdout=subprocess.DEVNULL,
+                               stderr=subprocess.DEVNULL, start_new_session=True)
+        try:
+            for p in (self.grid, self.turn, self.speed):  # the arbiter and the recorder
+                wait_for(lambda: p.get_num_connections() >= 2, 20, 'rosbag to subscribe to %s' % p.name)
+            t0 = time.time()
+            self.state.after(t0 + 3.0, lambda m: m.valid, 10, 'three seconds of valid states')
+        finally:
+            os.killpg(rec.pid, signal.SIGINT)
+            rec.wait(30)
+        try:
+            out = subprocess.run(['rosrun', 'damn_arbiter', 'replay_bag', bag], stdout=subprocess.PIPE,
+                                 stderr=subprocess.STDOUT, universal_newlines=True, timeout=60)
+            self.assertEqual(out.returncode, 0, out.stdout)
+            m = re.search(r'drive: (\d+) cycles, (\d+) replayed, (\d+) same, (\d+) differ', out.stdout)
+            self.assertIsNotNone(m, out.stdout)
+            self.assertGreater(int(m.group(3)), 20, out.stdout)  # 10 Hz for 3 s, plus the cycles on votes
+            self.assertEqual(int(m.group(4)), 0, out.stdout)
+            # and a what-if: goal alone decides, so the command moves to goal's turn (-0.1)
+            out = subprocess.run(['rosrun', 'damn_arbiter', 'replay_bag', bag, '--weights', 'avoid=0', '--csv',
+                                  os.path.join(tmp, 'whatif.csv')], stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                                 universal_newlines=True, timeout=60)
+            self.assertEqual(out.returncode, 0, out.stdout)
+            rows = [line.split(',') for line in open(os.path.join(tmp, 'whatif.csv')).read().splitlines()[1:]]
+            replayed = [float(r[7]) for r in rows if r[0] == 'drive' and r[5] == '1']
+            self.assertTrue(replayed, out.stdout)
+            for k in replayed:
+                self.assertAlmostEqual(k, -0.1, delta=0.006)
+        finally:
+            shutil.rmtree(tmp)
 
 
 if __name__ == '__main__':

@@ -11,10 +11,14 @@
 // its last accepted votes, so those votes are the VoteArray stamped state.stamp - age (matched
 // within 1 us). They are submitted to an ArbiterCore configured from the state itself (grid from
 // min, max and len(combined); mode, smoothing_sigma, vote_timeout, weights), which then
-// arbitrates at state.stamp. Exit status: 0 = reproduced (or a what-if run), 1 = differences,
-// 2 = usage or bag error.
+// arbitrates at state.stamp. A coupled arbiter's state (its `axes`) is replayed on its grid: a
+// behavior's parts are its VoteGrid (on the state's space) and its VoteArrays on each axis' space;
+// the newest is the one stamped state.stamp - age, each other part the latest stamped no later
+// (exact when a behavior stamps the votes it sends together alike, as the Behavior base does).
+// Exit status: 0 = reproduced (or a what-if run), 1 = differences, 2 = usage or bag error.
 #include <damn_msgs/ArbiterState.h>
 #include <damn_msgs/VoteArray.h>
+#include <damn_msgs/VoteGrid.h>
 #include <rosbag/bag.h>
 #include <rosbag/view.h>
 
@@ -155,22 +159,25 @@ std::string spaceOfTopic(const std::string& topic) {
 
 struct Vote {
   double stamp;
-  damn_msgs::VoteArray::ConstPtr msg;
+  Ballot ballot;  // a VoteArray's or a VoteGrid's
 };
+
+using VotesOf = std::map<std::string, std::vector<Vote>>;  // behavior -> votes by stamp
 
 struct Cycle {
   double t;
   bool rec_valid, rep_valid;
   int rec_peak, rep_peak;
-  double rec_command, rep_command;
-  std::string status;  // "same", "differs", "skipped: ..."
+  double rec_command, rep_command;  // a coupled arbiter's: its first axis'
+  std::string status;               // "same", "differs", "skipped: ..."
 };
 
 // One space's replay: an ArbiterCore rebuilt whenever the grid or the behavior set changes.
 class SpaceReplay {
  public:
-  SpaceReplay(std::string space, const Options& opt, const std::map<std::string, std::vector<Vote>>* votes)
-      : space_(std::move(space)), opt_(opt), votes_(votes) {}
+  // votes: every space's (a coupled arbiter reads its own and its axes').
+  SpaceReplay(std::string space, const Options& opt, const std::map<std::string, VotesOf>* votes, double bag_start)
+      : space_(std::move(space)), opt_(opt), votes_(votes), bag_start_(bag_start) {}
 
   void run(const damn_msgs::ArbiterState& s) {
     Cycle c{s.header.stamp.toSec(), s.valid != 0, false, s.peak_index, -1, s.command, NAN, ""};
@@ -181,10 +188,28 @@ class SpaceReplay {
       return;
     }
     const double now = s.header.stamp.toSec();
+    if (!s.axes.empty() && now - s.vote_timeout < bag_start_) {
+      // A part the behavior sent before the recording began may still count: not in the bag.
+      c.status = "skipped: coupled state within vote_timeout of the bag's start";
+      cycles_.push_back(c);
+      return;
+    }
+    // The spaces a behavior's parts come from: the state's own (a VoteArray on a 1-D arbiter, a
+    // VoteGrid on a coupled one) and, on a coupled arbiter, each axis' (VoteArrays).
+    std::vector<std::string> sources{space_};
+    for (const damn_msgs::VoteAxis& a : s.axes) sources.push_back(a.name);
     for (const damn_msgs::BehaviorState& b : s.behaviors) {
       if (b.age < 0) continue;
-      const Vote* v = find(b.name, now - b.age);
-      if (!v) {
+      const double newest = now - b.age;
+      std::vector<const Vote*> parts;
+      bool exact = false;
+      for (std::size_t k = 0; k < sources.size(); ++k) {
+        const Vote* v = find(sources[k], b.name, newest, k > 0 || !s.axes.empty());
+        if (!v) continue;
+        exact = exact || std::fabs(v->stamp - newest) <= kStampTolerance;
+        parts.push_back(v);
+      }
+      if (!exact) {
         if (b.active) {
           c.status = "skipped: votes of '" + b.name + "' not in the bag (recorded before it started?)";
           cycles_.push_back(c);
@@ -192,25 +217,32 @@ class SpaceReplay {
         }
         continue;  // stale either way; its votes do not count
       }
-      if (submitted_[b.name] == v->stamp) continue;
-      Ballot ballot = toBallot(*v->msg);
-      ballot.behavior = b.name;
-      ballot.stamp = v->stamp;
-      const RejectReason r = core_->submit(ballot, now);
-      if (r != RejectReason::kNone) {
-        c.status = std::string("skipped: recorded votes of '") + b.name + "' rejected: " + reasonName(r);
-        cycles_.push_back(c);
-        return;
+      for (const Vote* v : parts) {
+        double& done = submitted_[b.name + "\n" + v->ballot.axis + "\n" + std::to_string(v->ballot.axes.size())];
+        if (done == v->stamp) continue;
+        Ballot ballot = v->ballot;
+        ballot.behavior = b.name;
+        ballot.stamp = v->stamp;
+        const RejectReason r = core_->submit(ballot, now);
+        if (r != RejectReason::kNone) {
+          c.status = std::string("skipped: recorded votes of '") + b.name + "' rejected: " + reasonName(r);
+          cycles_.push_back(c);
+          return;
+        }
+        done = v->stamp;
       }
-      submitted_[b.name] = v->stamp;
     }
     const ArbitrationResult& r = core_->arbitrate(now);
-    c.rep_valid = r.fusion.valid && std::isfinite(r.command);
+    bool finite = true;
+    for (const double x : r.commands) finite = finite && std::isfinite(x);
+    c.rep_valid = r.fusion.valid && finite;
     c.rep_peak = c.rep_valid ? static_cast<int>(r.fusion.peak_index) : -1;
     c.rep_command = c.rep_valid ? r.command : NAN;
     bool same = c.rep_valid == c.rec_valid;
     if (same && c.rec_valid)
       same = c.rep_peak == c.rec_peak && std::fabs(c.rep_command - c.rec_command) <= opt_.tolerance;
+    for (std::size_t d = 1; same && c.rec_valid && d < s.commands.size() && d < r.commands.size(); ++d)
+      same = std::fabs(r.commands[d] - s.commands[d]) <= opt_.tolerance;
     if (same && !c.rec_valid && !opt_.whatIf()) same = r.fusion.reason == s.reason;
     if (same && !opt_.whatIf()) {
       const auto& bs = core_->behaviors();
@@ -227,10 +259,19 @@ class SpaceReplay {
   double maxDiff() const { return max_diff_; }
 
  private:
-  const Vote* find(const std::string& behavior, double stamp) const {
-    auto it = votes_->find(behavior);
-    if (it == votes_->end()) return nullptr;
+  // The behavior's vote on `source` stamped `stamp`; or, if `latest`, the last one stamped no
+  // later than that. Grids and lines of the same space are told apart by the state's kind.
+  const Vote* find(const std::string& source, const std::string& behavior, double stamp, bool latest) const {
+    auto sp = votes_->find(source);
+    if (sp == votes_->end()) return nullptr;
+    auto it = sp->second.find(behavior);
+    if (it == sp->second.end()) return nullptr;
     const std::vector<Vote>& v = it->second;
+    if (latest) {
+      auto hi = std::upper_bound(v.begin(), v.end(), stamp + kStampTolerance,
+                                 [](double t, const Vote& a) { return t < a.stamp; });
+      return hi == v.begin() ? nullptr : &*(hi - 1);
+    }
     auto lo = std::lower_bound(v.begin(), v.end(), stamp - kStampTolerance,
                                [](const Vote& a, double t) { return a.stamp < t; });
     if (lo != v.end() && std::fabs(lo->stamp - stamp) <= kStampTolerance) return &*lo;
@@ -241,7 +282,15 @@ class SpaceReplay {
     std::vector<std::string> names;
     for (const auto& b : s.behaviors) names.push_back(b.name);
     const int count = static_cast<int>(s.combined.size());
-    bool rebuild = !core_ || names != names_ || count != count_ || s.min != min_ || s.max != max_;
+    std::vector<AxisParams> axes;
+    for (std::size_t d = 0; d < s.axes.size(); ++d)
+      axes.push_back(AxisParams{s.axes[d].name, decimalOf(s.axes[d].min), decimalOf(s.axes[d].max),
+                                static_cast<int>(s.axes[d].count),
+                                d < s.axis_sigmas.size() ? s.axis_sigmas[d] : 0.0, 0.0});
+    std::vector<double> sigmas;
+    for (const AxisParams& a : axes) sigmas.push_back(a.smoothing_sigma);
+    bool rebuild = !core_ || names != names_ || count != count_ || s.min != min_ || s.max != max_ ||
+                   axisKey(axes) != axis_key_;
     for (const auto& b : s.behaviors)  // an arbiter restart forgets votes
       if (b.age < 0 && submitted_.count(b.name)) rebuild = true;
     if (rebuild) {
@@ -252,6 +301,8 @@ class SpaceReplay {
       p.count = count;
       p.smoothing_sigma = s.smoothing_sigma;
       p.vote_timeout = s.vote_timeout;
+      p.axes = axes;
+      p.max_options = std::max(p.max_options, count);
       p.behaviors.clear();
       for (const auto& b : s.behaviors) {
         BehaviorParams bp;
@@ -269,13 +320,20 @@ class SpaceReplay {
         return false;
       }
       names_ = names;
+      axis_key_ = axisKey(axes);
       count_ = count;
       min_ = s.min;
       max_ = s.max;
       submitted_.clear();
     }
     try {
-      if (s.smoothing_sigma != core_->params().smoothing_sigma) core_->setSmoothingSigma(s.smoothing_sigma);
+      if (!axes.empty()) {
+        std::vector<double> now_sigmas;
+        for (const AxisParams& a : core_->axes()) now_sigmas.push_back(a.smoothing_sigma);
+        if (sigmas != now_sigmas) core_->setSmoothingSigmas(sigmas);
+      } else if (s.smoothing_sigma != core_->params().smoothing_sigma) {
+        core_->setSmoothingSigma(s.smoothing_sigma);
+      }
       if (s.vote_timeout != core_->params().vote_timeout) core_->setVoteTimeout(s.vote_timeout);
     } catch (const std::exception& e) {
       *why = e.what();
@@ -306,14 +364,23 @@ class SpaceReplay {
     return true;
   }
 
+  static std::string axisKey(const std::vector<AxisParams>& axes) {
+    std::string k;
+    for (const AxisParams& a : axes)
+      k += a.name + "/" + std::to_string(a.min) + "/" + std::to_string(a.max) + "/" + std::to_string(a.count) + ";";
+    return k;
+  }
+
   std::string space_;
   const Options& opt_;
-  const std::map<std::string, std::vector<Vote>>* votes_;
+  const std::map<std::string, VotesOf>* votes_;
+  double bag_start_;  // s, the bag's first message
   std::unique_ptr<ArbiterCore> core_;
   std::vector<std::string> names_;
+  std::string axis_key_;
   int count_ = 0;
   float min_ = 0, max_ = 0;
-  std::map<std::string, double> submitted_;  // behavior -> stamp of the votes in the core
+  std::map<std::string, double> submitted_;  // behavior and part -> stamp of the votes in the core
   std::vector<Cycle> cycles_;
   double max_diff_ = 0.0;
 };
@@ -328,7 +395,7 @@ int main(int argc, char** argv) {
     usage(std::cerr);
     return 2;
   }
-  std::map<std::string, std::map<std::string, std::vector<Vote>>> votes;  // space -> behavior -> votes
+  std::map<std::string, VotesOf> votes;  // space -> behavior -> votes
   std::vector<std::pair<std::string, damn_msgs::ArbiterState::ConstPtr>> states;
   double bag_start = 0.0;
   std::size_t malformed = 0;
@@ -336,16 +403,26 @@ int main(int argc, char** argv) {
   try {
     rosbag::Bag bag(opt.bag, rosbag::bagmode::Read);
     rosbag::View view(bag,
-                      rosbag::TypeQuery(std::vector<std::string>{"damn_msgs/VoteArray", "damn_msgs/ArbiterState"}));
+                      rosbag::TypeQuery(std::vector<std::string>{"damn_msgs/VoteArray", "damn_msgs/VoteGrid",
+                                                                 "damn_msgs/ArbiterState"}));
     bag_start = view.getBeginTime().toSec();
     std::vector<std::uint8_t> buffer;
     for (const rosbag::MessageInstance& m : view) {
       // Bounded, not m.instantiate<>() (recorded_message.h): a hostile bag costs nothing.
       std::string why;
+      const std::string space = spaceOfTopic(m.getTopic());
       if (m.getDataType() == ros::message_traits::DataType<damn_msgs::VoteArray>::value()) {
-        auto v = boost::make_shared<damn_msgs::VoteArray>();
-        why = decodeRecorded(m, &buffer, v.get());
-        if (why.empty()) votes[spaceOfTopic(m.getTopic())][v->behavior].push_back(Vote{v->header.stamp.toSec(), v});
+        damn_msgs::VoteArray v;
+        why = decodeRecorded(m, &buffer, &v);
+        if (why.empty()) {
+          Vote vote{v.header.stamp.toSec(), toBallot(v)};
+          vote.ballot.axis = space;  // a 1-D arbiter takes its own; a coupled one, the axis of that name
+          votes[space][v.behavior].push_back(std::move(vote));
+        }
+      } else if (m.getDataType() == ros::message_traits::DataType<damn_msgs::VoteGrid>::value()) {
+        damn_msgs::VoteGrid v;
+        why = decodeRecorded(m, &buffer, &v);
+        if (why.empty()) votes[space][v.behavior].push_back(Vote{v.header.stamp.toSec(), toBallot(v)});
       } else {
         auto s = boost::make_shared<damn_msgs::ArbiterState>();
         why = decodeRecorded(m, &buffer, s.get());
@@ -371,13 +448,9 @@ int main(int argc, char** argv) {
   }
 
   std::map<std::string, std::unique_ptr<SpaceReplay>> replays;
-  static const std::map<std::string, std::vector<Vote>> kNone;
   for (const auto& st : states) {
     auto& r = replays[st.first];
-    if (!r) {
-      auto it = votes.find(st.first);
-      r = std::make_unique<SpaceReplay>(st.first, opt, it == votes.end() ? &kNone : &it->second);
-    }
+    if (!r) r = std::make_unique<SpaceReplay>(st.first, opt, &votes, bag_start);
     r->run(*st.second);
   }
 
