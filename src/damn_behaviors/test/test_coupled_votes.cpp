@@ -63,16 +63,18 @@ TEST(CoupledVotes, ObstacleAvoidanceJudgesEachArcsSpeedsByItsOwnFreeDistance) {
   EXPECT_EQ(speed, speed1);
   ASSERT_EQ(grid.size(), k.size() * s.size());
   const std::size_t straight = 20, left = 30, ns = s.size();
-  auto g = [&](std::size_t i, double v) { return grid[i * ns + static_cast<std::size_t>(std::lround((v + 1.0) / 0.1))]; };
+  auto g = [&](std::size_t i, double v) {
+    return grid[i * ns + static_cast<std::size_t>(std::lround((v + 1.0) / 0.1))];
+  };
   const double free_straight = with_grid.forwardFree()[straight];
   ASSERT_LT(free_straight, 8.0);
   ASSERT_GT(with_grid.forwardFree()[left], 10.0);  // free to its quarter turn
   const double safe = safeSpeed(v, free_straight);
   EXPECT_FLOAT_EQ(g(straight, 1.0), std::min(turnVote(v, free_straight, 1.0), speedVote(1.0, safe)));
-  EXPECT_GT(g(straight, 1.0), -1.0f);                 // slowly: good enough
-  EXPECT_FLOAT_EQ(g(straight, safe + 0.2), -1.0f);     // too fast to stop before the post
+  EXPECT_GT(g(straight, 1.0), -1.0f);               // slowly: good enough
+  EXPECT_FLOAT_EQ(g(straight, safe + 0.2), -1.0f);  // too fast to stop before the post
   EXPECT_GT(g(left, safe + 0.2), g(straight, safe + 0.2));
-  EXPECT_FLOAT_EQ(g(left, 3.0), 1.0f);                 // the free arc at 3 m/s
+  EXPECT_FLOAT_EQ(g(left, 3.0), 1.0f);  // the free arc at 3 m/s
   // Standing and backing: the lower of the two 1-D votes.
   for (std::size_t i = 0; i < k.size(); ++i) {
     EXPECT_FLOAT_EQ(g(i, 0.0), std::min(turn[i], speed[10]));
@@ -107,9 +109,11 @@ TEST(CoupledVotes, LimitTurnRefusesASharpTurnOnlyAtSpeedsTooHighForIt) {
   limitCoupledVotes(p, k, s, 0.2, &grid);  // steering already at 0.2: no rate term there
   ASSERT_EQ(grid.size(), k.size() * s.size());
   const std::size_t ns = s.size(), sharp = 40;
-  auto g = [&](std::size_t i, double v) { return grid[i * ns + static_cast<std::size_t>(std::lround((v + 1.0) / 0.1))]; };
-  EXPECT_FLOAT_EQ(g(sharp, 4.0), -1.0f);  // 0.2 * 16 = 3.2 m/s^2
-  EXPECT_FLOAT_EQ(g(sharp, 2.0), 0.0f);   // 0.8 m/s^2
+  auto g = [&](std::size_t i, double v) {
+    return grid[i * ns + static_cast<std::size_t>(std::lround((v + 1.0) / 0.1))];
+  };
+  EXPECT_FLOAT_EQ(g(sharp, 4.0), -1.0f);           // 0.2 * 16 = 3.2 m/s^2
+  EXPECT_FLOAT_EQ(g(sharp, 2.0), 0.0f);            // 0.8 m/s^2
   EXPECT_FLOAT_EQ(g(sharp, -1.0), g(sharp, 1.0));  // reversing alike
   // Straight, 0.2 1/m from where the steering is: only the steering-rate term, at any speed.
   EXPECT_FLOAT_EQ(g(20, 1.0), -0.5f);
