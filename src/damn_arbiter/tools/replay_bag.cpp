@@ -285,12 +285,12 @@ class SpaceReplay {
     std::vector<AxisParams> axes;
     for (std::size_t d = 0; d < s.axes.size(); ++d)
       axes.push_back(AxisParams{s.axes[d].name, decimalOf(s.axes[d].min), decimalOf(s.axes[d].max),
-                                static_cast<int>(s.axes[d].count),
-                                d < s.axis_sigmas.size() ? s.axis_sigmas[d] : 0.0, 0.0});
+                                static_cast<int>(s.axes[d].count), d < s.axis_sigmas.size() ? s.axis_sigmas[d] : 0.0,
+                                0.0});
     std::vector<double> sigmas;
     for (const AxisParams& a : axes) sigmas.push_back(a.smoothing_sigma);
-    bool rebuild = !core_ || names != names_ || count != count_ || s.min != min_ || s.max != max_ ||
-                   axisKey(axes) != axis_key_;
+    bool rebuild =
+        !core_ || names != names_ || count != count_ || s.min != min_ || s.max != max_ || axisKey(axes) != axis_key_;
     for (const auto& b : s.behaviors)  // an arbiter restart forgets votes
       if (b.age < 0 && submitted_.count(b.name)) rebuild = true;
     if (rebuild) {
@@ -402,9 +402,8 @@ int main(int argc, char** argv) {
   std::string first_malformed;
   try {
     rosbag::Bag bag(opt.bag, rosbag::bagmode::Read);
-    rosbag::View view(bag,
-                      rosbag::TypeQuery(std::vector<std::string>{"damn_msgs/VoteArray", "damn_msgs/VoteGrid",
-                                                                 "damn_msgs/ArbiterState"}));
+    rosbag::View view(bag, rosbag::TypeQuery(std::vector<std::string>{"damn_msgs/VoteArray", "damn_msgs/VoteGrid",
+                                                                      "damn_msgs/ArbiterState"}));
     bag_start = view.getBeginTime().toSec();
     std::vector<std::uint8_t> buffer;
     for (const rosbag::MessageInstance& m : view) {
