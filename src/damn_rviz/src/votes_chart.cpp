@@ -202,34 +202,58 @@ void VotesChart::paintGrid(QPainter& p) {
   const double left = margin + fm.horizontalAdvance("-1.0") + 6;
   const double top = margin + fm.height() + 4;
   const double width = std::max(10.0, this->width() - left - margin);
-  const double height = std::max(10.0, this->height() - top - 2 * fm.height() - 10);
+  p.setRenderHint(QPainter::SmoothPixmapTransform, false);  // every pair stays a sharp cell
+  auto toImage = [](const GridImage& g) {
+    QImage img(static_cast<int>(g.width), static_cast<int>(g.height), QImage::Format_RGB32);
+    for (std::size_t r = 0; r < g.height; ++r)
+      for (std::size_t c = 0; c < g.width; ++c)
+        img.setPixel(static_cast<int>(c), static_cast<int>(r), toQColor(g.pixels[r * g.width + c]).rgb());
+    return img;
+  };
 
+  // Each behavior's own votes (Figure 2 a, b) as a small image in a strip above the fused grid
+  // and its title (a quarter of the height at most), its name and weight above it; stale ones faded.
+  double strip = 0.0;
+  const std::size_t nb = d.behaviors.size();
+  const double room = this->height() - top - 2 * fm.height() - 10;
+  if (nb > 0 && room > 120) {
+    strip = std::min(70.0, room / 4.0);
+    const double gap = 4.0, w = (this->width() - left - margin - gap * (nb - 1)) / static_cast<double>(nb);
+    for (std::size_t b = 0; b < nb && w > 8; ++b) {
+      const ChartBehavior& cb = d.behaviors[b];
+      const double x = left + b * (w + gap);
+      p.setOpacity(cb.active ? 1.0 : 0.35);
+      p.setPen(QColor(20, 20, 20));
+      const QString name = QString("%1 %2").arg(QString::fromStdString(cb.name)).arg(cb.weight, 0, 'f', 2);
+      p.drawText(QRectF(x, margin, w, fm.height()), Qt::AlignLeft | Qt::AlignVCenter,
+                 fm.elidedText(name, Qt::ElideRight, static_cast<int>(w)));
+      const QRectF r(x, margin + fm.height() + 1, w, std::max(4.0, strip - fm.height() - 1));
+      p.drawImage(r, toImage(gridImage(d, settings_, cb.votes, false)));
+      p.setOpacity(1.0);
+    }
+    strip += 6.0;
+  }
+
+  const double grid_top = top + strip;
+  const double height = std::max(10.0, this->height() - grid_top - 2 * fm.height() - 10);
   p.setPen(QColor(20, 20, 20));
-  p.drawText(QRectF(left, margin, width, fm.height()), Qt::AlignLeft | Qt::AlignVCenter,
+  p.drawText(QRectF(left, margin + strip, width, fm.height()), Qt::AlignLeft | Qt::AlignVCenter,
              fm.elidedText(QString::fromStdString(gridTitle(d)), Qt::ElideRight, static_cast<int>(width)));
 
-  // The grid, one pixel per pair, scaled without smoothing so every pair stays a sharp cell.
-  const GridImage g = gridImage(d, settings_);
-  QImage img(static_cast<int>(g.width), static_cast<int>(g.height), QImage::Format_RGB32);
-  for (std::size_t r = 0; r < g.height; ++r)
-    for (std::size_t c = 0; c < g.width; ++c) {
-      const Color& col = g.pixels[r * g.width + c];
-      img.setPixel(static_cast<int>(c), static_cast<int>(r), toQColor(col).rgb());
-    }
-  const QRectF area(left, top, width, height);
-  p.setRenderHint(QPainter::SmoothPixmapTransform, false);
-  p.drawImage(area, img);
+  // The fused grid, one pixel per pair.
+  const QRectF area(left, grid_top, width, height);
+  p.drawImage(area, toImage(gridImage(d, settings_)));
   p.setPen(QPen(QColor(120, 120, 120), 1));
   p.setBrush(Qt::NoBrush);
   p.drawRect(area);
 
   // Ticks: turn (across) at min, 0 and max, speed (up) at min, 0 and max.
   p.setPen(QColor(60, 60, 60));
-  auto at = [&](double v0, double v1) { return gridPixel(d, settings_, v0, v1, left, top, width, height); };
+  auto at = [&](double v0, double v1) { return gridPixel(d, settings_, v0, v1, left, grid_top, width, height); };
   std::vector<double> t0{a0.min, a0.max}, t1{a1.min, a1.max};
   if (a0.min < 0 && a0.max > 0) t0.push_back(0.0);
   if (a1.min < 0 && a1.max > 0) t1.push_back(0.0);
-  const double below = top + height;
+  const double below = grid_top + height;
   for (double v : t0) {
     const double x = at(v, a1.min).x;
     p.drawLine(QPointF(x, below), QPointF(x, below + 3));
@@ -258,7 +282,7 @@ void VotesChart::paintGrid(QPainter& p) {
     const QColor mc = toQColor(settings_.grid_marker_color);
     p.setPen(QPen(mc, 1));
     p.drawLine(QPointF(left, cp.y()), QPointF(left + width, cp.y()));
-    p.drawLine(QPointF(cp.x(), top), QPointF(cp.x(), top + height));
+    p.drawLine(QPointF(cp.x(), grid_top), QPointF(cp.x(), grid_top + height));
     p.setPen(QPen(QColor(0, 0, 0), 3.5));
     p.drawEllipse(cp, 6, 6);
     p.setPen(QPen(mc, 1.5));

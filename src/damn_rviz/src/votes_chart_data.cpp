@@ -86,7 +86,10 @@ double chartX(const VotesChartSettings& s, double min, double max, double v, dou
   return left + f * width;
 }
 
-GridImage gridImage(const VotesChartData& d, const VotesChartSettings& s) {
+GridImage gridImage(const VotesChartData& d, const VotesChartSettings& s) { return gridImage(d, s, d.smoothed, true); }
+
+GridImage gridImage(const VotesChartData& d, const VotesChartSettings& s, const std::vector<double>& values,
+                    bool show_vetoes) {
   GridImage img;
   img.width = d.axes[0].count;
   img.height = d.axes[1].count;
@@ -97,7 +100,7 @@ GridImage gridImage(const VotesChartData& d, const VotesChartSettings& s) {
       const std::size_t k = i * img.height + j;
       const std::size_t row = img.height - 1 - j;
       img.pixels[row * img.width + col] =
-          !d.vetoed.empty() && d.vetoed[k] ? s.grid_vetoed_color : voteColor(s.palette, d.smoothed[k]);
+          show_vetoes && !d.vetoed.empty() && d.vetoed[k] ? s.grid_vetoed_color : voteColor(s.palette, values[k]);
     }
   }
   return img;

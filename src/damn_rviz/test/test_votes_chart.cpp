@@ -321,3 +321,17 @@ TEST(GridChart, CommandPixelAtItsCellCentre) {
   EXPECT_NEAR(p.x, (80 - 50.5 + 0.5) * 2, 1e-4);
   EXPECT_NEAR(p.y, 122 - (30.5 + 0.5) * 2, 1e-4);
 }
+
+TEST(GridChart, BehaviorImagesShowTheirOwnVotesWithoutVetoes) {
+  damn_msgs::ArbiterState s = coupled();
+  for (float& v : s.behaviors[0].votes) v = -1.f;  // this behavior votes -1 everywhere ...
+  s.behaviors[0].votes[3 * 61 + 7] = 1.f;          // ... except on pair (3, 7)
+  VotesChartData d;
+  ASSERT_EQ(chartDataFromState(s, &d), "");
+  VotesChartSettings st;
+  const GridImage g = gridImage(d, st, d.behaviors[0].votes, false);
+  ASSERT_EQ(g.pixels.size(), 81u * 61u);
+  EXPECT_TRUE(sameColor(g.pixels[(60 - 7) * 81 + 3], voteColor(st.palette, 1.0)));
+  EXPECT_TRUE(sameColor(g.pixels[60 * 81 + 0], voteColor(st.palette, -1.0)));  // vetoed pair (0, 0): its vote
+  EXPECT_TRUE(sameColor(gridImage(d, st, d.behaviors[0].votes, true).pixels[60 * 81], st.grid_vetoed_color));
+}

@@ -124,10 +124,10 @@ TEST(VotesPanel, SlidersShowAndSetTheFigure2Weights) {
   s2->triggerAction(QAbstractSlider::SliderPageStepAdd);
   s2->triggerAction(QAbstractSlider::SliderPageStepAdd);
   EXPECT_EQ(s2->value(), 500);
-  ASSERT_TRUE(waitFor([&] { return text(panel, "call_label").contains("set 1 weights"); }, 10.0))
+  // The worker may answer the first page step's call (0.35) before it takes the newest value.
+  ASSERT_TRUE(waitFor([&] { return text(panel, "call_label").startsWith("set_weights behavior_2 = 0.500"); }, 10.0))
       << text(panel, "call_label").toStdString();
-  EXPECT_TRUE(text(panel, "call_label").startsWith("set_weights behavior_2 = 0.500"))
-      << text(panel, "call_label").toStdString();
+  EXPECT_TRUE(text(panel, "call_label").contains("set 1 weights")) << text(panel, "call_label").toStdString();
   // The arbiter really changed: its states carry the new weight and the panel's weight set.
   ASSERT_TRUE(waitFor([&] { return std::fabs(watch.weight("behavior_2") - 0.5) < 1e-6; }, 10.0))
       << "arbiter weight of behavior_2: " << watch.weight("behavior_2");

@@ -79,6 +79,9 @@ struct GridImage {
   std::vector<Color> pixels;  // row-major, top row first
 };
 GridImage gridImage(const VotesChartData& d, const VotesChartSettings& s);
+// The same image of other values on the grid (a behavior's votes), with or without the vetoes.
+GridImage gridImage(const VotesChartData& d, const VotesChartSettings& s, const std::vector<double>& values,
+                    bool show_vetoes);
 
 // Pixel position of the pair (v0, v1) on the grid image drawn into the rectangle (left, top,
 // width, height): option values at their cells' centres.
