@@ -85,7 +85,8 @@ NaiveResult naive(const std::vector<std::vector<float>>& votes, const std::vecto
         for (int l = -rs; l <= rs; ++l) {
           const int a = i + k, c = j + l;
           if (a < 0 || a >= kTurns || c < 0 || c >= kSpeeds) continue;
-          const double g = std::exp(-(k * dt) * (k * dt) / (2 * st * st)) * std::exp(-(l * ds) * (l * ds) / (2 * ss * ss));
+          const double g =
+              std::exp(-(k * dt) * (k * dt) / (2 * st * st)) * std::exp(-(l * ds) * (l * ds) / (2 * ss * ss));
           sum += g * combined[a * kSpeeds + c];
           norm += g;
         }
@@ -213,7 +214,7 @@ TEST(CoupledArbiter, SpeedDependsOnTheArc) {
   const int straight = 40, left = 70;
   for (int j = 0; j < kSpeeds; ++j) {
     const double v = -1.0 + j * 0.1;
-    avoid[left * kSpeeds + j] = v >= 0 && v <= 1.0 ? 1.0f : -1.0f;   // left arc: free for 1 m/s
+    avoid[left * kSpeeds + j] = v >= 0 && v <= 1.0 ? 1.0f : -1.0f;      // left arc: free for 1 m/s
     avoid[straight * kSpeeds + j] = v >= 0 && v <= 4.0 ? 0.9f : -1.0f;  // straight: free for 4 m/s, less liked
   }
   std::vector<float> goal_speed(kSpeeds);
