@@ -55,7 +55,7 @@ install(DIRECTORY launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 if(CATKIN_ENABLE_TESTING)
   find_package(PNG REQUIRED)
   catkin_add_gtest(test_planners_core
-    test/test_dstar_lite.cpp test/test_map_suite.cpp test/test_arc_votes.cpp test/png_map.cpp)
+    test/test_dstar_lite.cpp test/test_tiled_map.cpp test/test_map_suite.cpp test/test_arc_votes.cpp test/png_map.cpp)
   target_include_directories(test_planners_core PRIVATE test ${PNG_INCLUDE_DIRS})
   target_compile_definitions(test_planners_core PRIVATE MAPS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test/maps")
   target_link_libraries(test_planners_core damn_planners_core ${PNG_LIBRARIES} gtest_main)
@@ -73,7 +73,11 @@ if(CATKIN_ENABLE_TESTING)
   add_executable(bench_replan bench/bench_replan.cpp)
   target_link_libraries(bench_replan damn_planners_core)
   add_dependencies(tests bench_replan)
-  # Installed too, with bench/run.sh, which finds it with catkin_find.
-  install(TARGETS bench_replan RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+  # A 4 km drive on the tiled map: replan times, bytes per explored cell, peak RSS.
+  add_executable(bench_long_drive bench/bench_long_drive.cpp)
+  target_link_libraries(bench_long_drive damn_planners_core)
+  add_dependencies(tests bench_long_drive)
+  # Installed too, with bench/run.sh, which finds them with catkin_find.
+  install(TARGETS bench_replan bench_long_drive RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
   install(PROGRAMS bench/run.sh DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}/bench)
 endif()

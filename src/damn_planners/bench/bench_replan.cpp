@@ -216,12 +216,19 @@ int main(int argc, char** argv) {
   const std::uint64_t again_e = run.dstar.stats().expansions, a_again_e = astar.expansions();
 
   const double cells = static_cast<double>(known.size());
+  // The tiles D* Lite allocated (searched, sensed or near either) and the grid's (sensed).
+  const double explored = static_cast<double>(run.dstar.allocatedCells());
   std::printf(
       "grid %d x %d cells of %.1f m, obstacle density %.2f (seed %u), sensing radius %.0f m, replan every %.1f m\n", n,
       n, res, density, seed, sense, step_m);
   std::printf(
-      "robot drove %.1f m (straight line 150 m) in %d replans; %zu cell updates; cost mismatches D* Lite vs A*: %d\n\n",
+      "robot drove %.1f m (straight line 150 m) in %d replans; %zu cell updates; cost mismatches D* Lite vs A*: %d\n",
       driven, replans, changed_total, run.mismatches);
+  std::printf(
+      "D* Lite state: %d tiles of %d x %d cells allocated (%.0f %% of the grid's cells), %.1f bytes per allocated cell "
+      "(planner %.1f + grid %.1f)\n\n",
+      run.dstar.allocatedTiles(), known.tiles().tileSize(), known.tiles().tileSize(), 100.0 * explored / cells,
+      (run.dstar.bytes() + known.bytes()) / explored, run.dstar.bytes() / explored, known.bytes() / explored);
   std::printf(
       "replans after the first whose answer stood (no search): %d of %d; median of those: cellsChanged %.3f ms, plan() "
       "(the check) %.3f ms\n",
@@ -252,21 +259,22 @@ int main(int argc, char** argv) {
   std::printf("\n");
   std::printf(
       "| planner | first plan (ms) | first plan, explored map (ms) | reset after the drive (ms) | median replan (ms) | "
-      "p99 replan (ms) | total expansions | bytes / cell |\n");
-  std::printf("|---|---|---|---|---|---|---|---|\n");
-  std::printf("| %s | %.2f | %.2f | %.3f | %.3f | %.3f | %llu | %.1f |\n", run.name, run.first, again_ms, reset_ms,
-              percentile(run.times, 0.5), percentile(run.times, 0.99), static_cast<unsigned long long>(run.expansions),
-              (run.dstar.bytes() + known.size()) / cells);
-  std::printf("| A* (from scratch) | %.2f | %.2f | | %.3f | %.3f | %llu | %.1f |\n", a_first, a_again_ms,
+      "p99 replan (ms) | total expansions | bytes / cell | bytes / explored cell |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|\n");
+  std::printf("| %s | %.2f | %.2f | %.3f | %.3f | %.3f | %llu | %.1f | %.1f |\n", run.name, run.first, again_ms,
+              reset_ms, percentile(run.times, 0.5), percentile(run.times, 0.99),
+              static_cast<unsigned long long>(run.expansions), (run.dstar.bytes() + known.bytes()) / cells,
+              (run.dstar.bytes() + known.bytes()) / explored);
+  std::printf("| A* (from scratch) | %.2f | %.2f | | %.3f | %.3f | %llu | %.1f | |\n", a_first, a_again_ms,
               percentile(a_ms, 0.5), percentile(a_ms, 0.99), static_cast<unsigned long long>(a_exp),
-              (astar.bytes() + known.size()) / cells);
-  std::printf("| ratio A* / D* Lite | %.2f | %.2f | | %.1f | %.2f | %.1f | |\n\n", a_first / run.first,
+              (astar.bytes() + known.bytes()) / cells);
+  std::printf("| ratio A* / D* Lite | %.2f | %.2f | | %.1f | %.2f | %.1f | | |\n\n", a_first / run.first,
               a_again_ms / again_ms, percentile(a_ms, 0.5) / percentile(run.times, 0.5),
               percentile(a_ms, 0.99) / percentile(run.times, 0.99),
               static_cast<double>(a_exp) / static_cast<double>(run.expansions));
   const bool pass = percentile(a_ms, 0.5) >= 10 * percentile(run.times, 0.5) &&
                     percentile(a_ms, 0.99) >= percentile(run.times, 0.99) && run.first <= 1.5 * a_first &&
-                    (run.dstar.bytes() + known.size()) / cells <= 100 && run.mismatches == 0;
+                    (run.dstar.bytes() + known.bytes()) / cells <= 100 && run.mismatches == 0;
   std::printf(
       "targets (D* Lite >= 10x faster in median, p99 no slower than A*'s, first plan <= 1.5x A*'s, <= 100 bytes/cell, "
       "costs equal): %s\n",

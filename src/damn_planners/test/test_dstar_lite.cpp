@@ -59,14 +59,15 @@ int checkAgainstDijkstra(const CostGrid& grid, const DStarLite& planner, const s
 // A random grid and 25 update batches; after each plan() the planner must match Dijkstra.
 // only_dearer: every change raises a cost (as a robot that only adds obstacles), and half
 // the plans have no targets, so plan() may find its answer standing (stats().stood); the
-// number of such plans is returned.
-int randomReplans(int seed, bool only_dearer) {
+// number of such plans is returned. tile_bits: the grid's (and planner's) tiles are
+// 2^tile_bits cells square; small ones put tile seams everywhere.
+int randomReplans(int seed, bool only_dearer, int tile_bits = 6) {
   std::mt19937 rng(static_cast<unsigned>(seed));
   const int w = std::uniform_int_distribution<int>(8, 40)(rng), h = std::uniform_int_distribution<int>(8, 40)(rng);
   CostGridParams params;
   params.cost_weight = std::uniform_real_distribution<double>(0, 6)(rng);
   params.unknown_cost = seed % 3 == 0 ? 0.5 : 0.0;
-  CostGrid grid(w, h, params);
+  CostGrid grid(w, h, params, kUnknown, tile_bits);
   for (int i = 0; i < grid.size(); ++i) grid.set(i, randomCost(rng, 0.2, 0.2, 0.3));
   std::uniform_int_distribution<int> cell(0, grid.size() - 1);
   int start = cell(rng), goal = cell(rng);
@@ -87,8 +88,8 @@ int randomReplans(int seed, bool only_dearer) {
   std::vector<int> targets;
   int stood = 0;
   for (int batch = 0; batch < 25; ++batch) {
-    const std::string where =
-        "seed " + std::to_string(seed) + (only_dearer ? " only dearer" : "") + " batch " + std::to_string(batch);
+    const std::string where = "seed " + std::to_string(seed) + (only_dearer ? " only dearer" : "") + " tiles " +
+                              std::to_string(1 << tile_bits) + " batch " + std::to_string(batch);
     if (batch == 12) {
       // A new search (a new goal) on the state the earlier batches left: reset() forgets
       // only the cells those searches queued, and must forget all of it.
@@ -156,6 +157,20 @@ TEST(RandomGridsOnlyDearer, MatchesDijkstraAndOftenNeedsNoSearch) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Seeds, RandomGrids, ::testing::Range(0, 500));
+
+// The same on tiles of 4 x 4 and 8 x 8 cells: every search and update crosses tile seams.
+class RandomTiledGrids : public ::testing::TestWithParam<int> {};
+
+TEST_P(RandomTiledGrids, MatchesDijkstraAcrossTileSeams) { randomReplans(GetParam(), false, 2 + GetParam() % 2); }
+
+INSTANTIATE_TEST_SUITE_P(Seeds, RandomTiledGrids, ::testing::Range(0, 500));
+
+TEST(RandomGridsOnlyDearer, TiledMatchesDijkstraAndOftenNeedsNoSearch) {
+  int stood = 0, plans = 0;
+  for (int seed = 0; seed < 300 && !testing::Test::HasFailure(); ++seed, plans += 25)
+    stood += randomReplans(seed, true, 3);
+  EXPECT_GT(stood, plans / 10) << stood << " of " << plans << " plans stood";
+}
 
 TEST(DStarLite, OpenGridCostIsOctileDistance) {
   CostGrid grid(50, 30);

@@ -29,6 +29,8 @@ class AStar {
   void pushEntry(const Entry& e);
   Entry popMin();
   const CostGrid& grid_;
+  std::vector<Cost> cells_;              // flat copy of the grid's costs, brought up to date by each search
+  std::vector<std::uint32_t> versions_;  // of cells_'s tiles (CostGrid::copyTo)
   std::vector<double> g_;
   std::vector<std::int32_t> parent_;
   std::vector<std::uint32_t> seen_, closed_;  // generation stamps

@@ -12,9 +12,17 @@
 //     that needs is expanded. No search at all while the answer stands: if no cost fell
 //     since the last search, a cell that was exact then and whose path (parent directions)
 //     still reaches the goal through consistent vertices is exact now (standsStill()).
-// Flat per-cell arrays (g and rhs side by side, the direction rhs came through, the heap
-// position, the planner's own copy of the cell costs) and an IndexedHeap.
+// Per-cell state in tiles (the grid's tile layout, tile_directory.h), allocated when a cell
+// of the tile is first changed, searched or queried as start, goal or target, and when a
+// searched cell on a tile's border reaches into the tile next to it (an expanded vertex's
+// neighbours are always allocated): memory grows with the searched area. A cell of an
+// unallocated tile reads as g = rhs = infinity, unknown cost. Inside a tile, flat arrays
+// indexed by the cell's tile address (g and rhs side by side, the direction rhs came
+// through, the heap position, the planner's own copy of the cell costs); across a tile's
+// border, the directory. The heap and every internal loop work on addresses; the public
+// interface on the grid's cell indices.
 // Costs are in cells (multiply by the resolution for metres). Plain C++, no ROS types.
+#include <array>
 #include <cstdint>
 #include <string>
 #include <utility>
@@ -22,6 +30,8 @@
 
 #include "damn_planners/cost_grid.h"
 #include "damn_planners/indexed_heap.h"
+#include "damn_planners/pod_array.h"
+#include "damn_planners/tile_directory.h"
 
 namespace damn_planners {
 
@@ -59,12 +69,12 @@ class DStarLite {
   void setReuseStanding(bool on) { reuse_standing_ = on; }
 
   bool initialized() const { return goal_ >= 0; }
-  int start() const { return start_; }
-  int goal() const { return goal_; }
+  int start() const { return start_cell_; }
+  int goal() const { return goal_cell_; }
   // Cost-to-goal of a cell (cells); exact for the start and the targets after plan(),
   // and for every cell exact() says; kInf if unreachable.
-  double costToGoal(int cell) const { return node_[static_cast<std::size_t>(cell)].g; }
-  double rhs(int cell) const { return node_[static_cast<std::size_t>(cell)].rhs; }
+  double costToGoal(int cell) const { return node_[static_cast<std::size_t>(find(cell))].g; }
+  double rhs(int cell) const { return node_[static_cast<std::size_t>(find(cell))].rhs; }
   // Locally consistent and not above the queue's top key: the g-value is the true cost.
   bool exact(int cell) const;
   bool reachable() const { return node_[static_cast<std::size_t>(start_)].g < kInf; }
@@ -73,10 +83,15 @@ class DStarLite {
   const PlanStats& stats() const { return stats_; }
   std::uint64_t totalExpansions() const { return total_expansions_; }
   std::size_t queueSize() const { return open_.size(); }
-  // Bytes of planner state (excluding the grid itself), and per cell.
+  // Bytes of planner state (excluding the grid itself), allocated tiles included.
   std::size_t bytes() const;
+  int allocatedTiles() const { return tiles_.allocatedTiles(); }
+  // Cells of the tiles allocated so far (the searched area, rounded up to whole tiles).
+  std::size_t allocatedCells() const {
+    return static_cast<std::size_t>(tiles_.allocatedTiles()) * static_cast<std::size_t>(tiles_.tileCells());
+  }
   // For tests: "" if every rhs equals its one-step lookahead and every inconsistent cell
-  // is queued with its current key, else the first violation. O(cells).
+  // is queued with its current key, else the first violation. O(allocated cells).
   std::string checkInvariants() const;
 
  private:
@@ -90,6 +105,37 @@ class DStarLite {
     int cell;
     double rhs;
   };
+  // Addresses (tile_directory.h). find(): the cell's address, in the default tile (slot 0,
+  // never written) if its tile is not allocated; ensure(): allocates it first.
+  int find(int cell) const;
+  int find(int x, int y) const { return tiles_.address(x, y); }
+  int ensure(int x, int y);
+  int ensureCell(int cell) { return ensure(grid_.cellX(cell), grid_.cellY(cell)); }
+  // Allocates the tiles of cell a's eight neighbours (a at x, y): before a is expanded or
+  // re-evaluated, whose neighbours it may write (pools may move: no references across it).
+  void ensureAround(int a, int x, int y) {
+    if (tiles_.tileInterior(a)) return;
+    for (int d = 0; d < 8; ++d) {
+      const int nx = x + CostGrid::kDx[static_cast<std::size_t>(d)],
+                ny = y + CostGrid::kDy[static_cast<std::size_t>(d)];
+      if (grid_.inside(nx, ny) && tiles_.slot(nx, ny) == 0) ensure(nx, ny);
+    }
+  }
+  // The neighbour of a (at x, y) in direction d, -1 outside the grid.
+  int neighbour(int a, int x, int y, int d) const {
+    const std::size_t du = static_cast<std::size_t>(d);
+    if (tiles_.tileInterior(a)) return a + off_[du];
+    const int nx = x + CostGrid::kDx[du], ny = y + CostGrid::kDy[du];
+    return grid_.inside(nx, ny) ? find(nx, ny) : -1;
+  }
+  int neighbour(int a, int d) const { return neighbour(a, tiles_.x(a), tiles_.y(a), d); }
+  int cellOf(int a) const { return grid_.index(tiles_.x(a), tiles_.y(a)); }
+  // CostGrid::forEachEdge on the planner's copy of the costs: f(dir, neighbour's address,
+  // cost) for every finite edge from a (at x, y).
+  template <class F>
+  void forEachEdge(int a, int x, int y, F&& f) const;
+  double edgeCost(int a, int x, int y, int dir, int n) const;
+
   // parent_: the direction of the successor rhs came through (rhs = c(s, succ) + g(succ)),
   // kNoParent where rhs is infinite or s is the goal; so a raised or dearer successor finds
   // its dependents without comparing costs. cellsChanged() marks vertices in the high bits.
@@ -119,16 +165,18 @@ class DStarLite {
   void forgetPath();
 
   const CostGrid& grid_;
-  const int w_;
-  std::vector<Node> node_;
-  std::vector<std::uint8_t> parent_;
-  std::vector<Cost> cells_;  // the costs planned on (reset / cellsChanged)
+  TileDirectory tiles_;
+  std::array<int, 8> off_{};  // address offset of the neighbour in each direction, inside a tile
+  PodArray<Node> node_;
+  PodArray<std::uint8_t> parent_;
+  PodArray<Cost> cells_;  // the costs planned on (reset / cellsChanged)
   IndexedHeap open_;
   std::vector<Target> targets_;
   std::vector<std::pair<int, Cost>> changes_;  // cellsChanged(): (cell, old cost)
   std::vector<Touched> touched_;
   std::size_t next_target_ = 0;
-  int start_ = -1, goal_ = -1, last_ = -1, sx_ = 0, sy_ = 0;
+  int start_ = -1, goal_ = -1, last_ = -1, sx_ = 0, sy_ = 0;  // addresses; the start's cell
+  int start_cell_ = -1, goal_cell_ = -1;
   double km_ = 0.0;
   // The end of the last search: the start (cell x, y), k_m and the top key; and whether every
   // cost change since then was a rise (standsStill()).
@@ -141,7 +189,7 @@ class DStarLite {
   // cellsChanged() may have changed a vertex on it since: while not, a start on it stands
   // without a walk.
   std::vector<int> path_;
-  std::vector<std::uint8_t> on_path_;
+  PodArray<std::uint8_t> on_path_;
   bool path_changed_ = true;
   PlanStats stats_;
   std::uint64_t total_expansions_ = 0;

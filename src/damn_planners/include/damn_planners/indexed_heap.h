@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "damn_planners/heap4.h"
+#include "damn_planners/pod_array.h"
 
 namespace damn_planners {
 
@@ -33,6 +34,9 @@ class IndexedHeap {
     cold_.clear();
     used_.clear();
   }
+  // Room for `cells` more cells (ids resize-size .. +cells - 1), not queued: a planner whose
+  // cell ids are tile addresses grows it by a tile when it allocates one.
+  void grow(int cells) { pos_.resize(pos_.size() + static_cast<std::size_t>(cells), kFresh); }
   // Empties the heap and calls f(cell) once for every cell it held since the last forget().
   template <class F>
   void forget(F&& f) {
@@ -73,7 +77,7 @@ class IndexedHeap {
   }
   void pop() { remove(top()); }
   std::size_t bytes() const {
-    return (pos_.capacity() + used_.capacity()) * sizeof(std::int32_t) +
+    return pos_.bytes() + used_.capacity() * sizeof(std::int32_t) +
            (hot_.capacity() + cold_.capacity()) * sizeof(Entry);
   }
 
@@ -162,7 +166,7 @@ class IndexedHeap {
   }
   static bool keyLess(const Entry& a, const Entry& b) { return a.key < b.key; }
   std::vector<Entry> hot_, cold_;
-  std::vector<std::int32_t> pos_;
+  PodArray<std::int32_t> pos_;
   std::vector<int> used_;
   Key split_{0.0, 0.0};
 };

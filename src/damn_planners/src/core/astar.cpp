@@ -12,6 +12,7 @@ AStar::AStar(const CostGrid& grid) : grid_(grid) {
   parent_.assign(n, -1);
   seen_.assign(n, 0);
   closed_.assign(n, 0);
+  grid.copyTo(&cells_, &versions_);  // the first, whole copy; a search copies what changed since
 }
 
 double AStar::search(int start, int goal, std::vector<int>* path) {
@@ -28,7 +29,8 @@ double AStar::search(int start, int goal, std::vector<int>* path) {
   parent_[si] = -1;
   seen_[si] = generation_;
   const int w = grid_.width(), gx = goal % w, gy = goal / w;
-  const Cost* cells = grid_.cells().data();
+  grid_.copyTo(&cells_, &versions_);  // the tiles written since the last search
+  const Cost* cells = cells_.data();
   heap_.push_back({grid_.heuristic(start, goal), 0.0, start});
   while (!heap_.empty()) {
     const Entry e = popMin();
@@ -89,8 +91,9 @@ AStar::Entry AStar::popMin() {
 }
 
 std::size_t AStar::bytes() const {
-  return g_.capacity() * sizeof(double) + parent_.capacity() * sizeof(std::int32_t) +
-         (seen_.capacity() + closed_.capacity()) * sizeof(std::uint32_t) + heap_.capacity() * sizeof(Entry);
+  return cells_.capacity() + versions_.capacity() * sizeof(std::uint32_t) + g_.capacity() * sizeof(double) +
+         parent_.capacity() * sizeof(std::int32_t) + (seen_.capacity() + closed_.capacity()) * sizeof(std::uint32_t) +
+         heap_.capacity() * sizeof(Entry);
 }
 
 }  // namespace damn_planners

@@ -5,13 +5,89 @@
 
 namespace damn_planners {
 
-DStarLite::DStarLite(const CostGrid& grid) : grid_(grid), w_(grid.width()) {
-  const std::size_t n = static_cast<std::size_t>(grid.size());
+DStarLite::DStarLite(const CostGrid& grid) : grid_(grid), tiles_(grid.width(), grid.height(), grid.tiles().bits()) {
+  for (std::size_t d = 0; d < 8; ++d) off_[d] = (CostGrid::kDy[d] << tiles_.bits()) + CostGrid::kDx[d];
+  // Slot 0: the default tile, read for cells of unallocated tiles and never written.
+  const std::size_t n = static_cast<std::size_t>(tiles_.tileCells());
   node_.assign(n, {kInf, kInf});
   parent_.assign(n, kNoParent);
   on_path_.assign(n, 0);
-  cells_ = grid.cells();
-  open_.resize(grid.size());
+  cells_.assign(n, kUnknown);
+  open_.resize(static_cast<int>(n));
+  // The copy of the costs: the grid's allocated tiles now (an unallocated one is unknown).
+  const TileDirectory& g = grid.tiles();
+  for (int s = 1; s < g.slots(); ++s) {
+    const int a0 = ensure(g.originX(s), g.originY(s));
+    const Cost* src = grid.tile(s);
+    for (int l = 0; l < g.tileCells(); ++l)
+      if (cells_[static_cast<std::size_t>(a0 + l)] != kLethal) cells_[static_cast<std::size_t>(a0 + l)] = src[l];
+  }
+}
+
+int DStarLite::find(int cell) const {
+  if (cell < 0 || cell >= grid_.size()) return 0;  // a default cell
+  return find(grid_.cellX(cell), grid_.cellY(cell));
+}
+
+int DStarLite::ensure(int x, int y) {
+  if (tiles_.slot(x, y) == 0) {
+    const int slot = tiles_.allocate(x, y);
+    const std::size_t n = static_cast<std::size_t>(tiles_.tileCells());
+    node_.resize(node_.size() + n, {kInf, kInf});
+    parent_.resize(parent_.size() + n, kNoParent);
+    on_path_.resize(on_path_.size() + n, 0);
+    cells_.resize(cells_.size() + n, kUnknown);  // not told of: unknown (as the grid then)
+    open_.grow(static_cast<int>(n));
+    // A tile reaching over the grid's edge: its cells outside are lethal, so that the
+    // search's in-tile neighbour loop needs no bounds checks (lethal ends no edge, cuts no
+    // corner: as outside).
+    const int x0 = tiles_.originX(slot), y0 = tiles_.originY(slot), t = tiles_.tileSize();
+    if (x0 + t > grid_.width() || y0 + t > grid_.height()) {
+      for (int ly = 0; ly < t; ++ly)
+        for (int lx = 0; lx < t; ++lx)
+          if (!grid_.inside(x0 + lx, y0 + ly))
+            cells_[static_cast<std::size_t>((slot << (2 * tiles_.bits())) | (ly << tiles_.bits()) | lx)] = kLethal;
+    }
+  }
+  return tiles_.address(x, y);
+}
+
+template <class F>
+inline void DStarLite::forEachEdge(int a, int x, int y, F&& f) const {
+  const Cost* cells = cells_.data();
+  const Cost ca = cells[a];
+  if (ca == kLethal) return;
+  const double ha = grid_.half(ca), da = grid_.diagHalf(ca);
+  const bool interior = tiles_.tileInterior(a);
+  // Orthogonal neighbours first: a lethal one also blocks the two diagonals beside it.
+  bool open[8];
+  for (int d = 0; d < 8; d += 2) {
+    open[d] = false;
+    const int n = interior ? a + off_[static_cast<std::size_t>(d)] : neighbour(a, x, y, d);
+    if (n < 0) continue;
+    const Cost b = cells[n];
+    if (b == kLethal) continue;
+    open[d] = true;
+    f(d, n, ha + grid_.half(b));
+  }
+  for (int d = 1; d < 8; d += 2) {
+    if (!open[d - 1] || !open[(d + 1) & 7]) continue;  // corner cell lethal or outside
+    const int n = interior ? a + off_[static_cast<std::size_t>(d)] : neighbour(a, x, y, d);
+    const Cost b = cells[n];
+    if (b == kLethal) continue;
+    f(d, n, da + grid_.diagHalf(b));
+  }
+}
+
+double DStarLite::edgeCost(int a, int x, int y, int dir, int n) const {
+  const Cost ca = cells_[static_cast<std::size_t>(a)], cb = cells_[static_cast<std::size_t>(n)];
+  if (ca == kLethal || cb == kLethal) return kInf;
+  if (!(dir & 1)) return grid_.half(ca) + grid_.half(cb);
+  const int e = neighbour(a, x, y, (dir - 1) & 7), f = neighbour(a, x, y, (dir + 1) & 7);
+  if (e < 0 || f < 0 || cells_[static_cast<std::size_t>(e)] == kLethal ||
+      cells_[static_cast<std::size_t>(f)] == kLethal)
+    return kInf;
+  return grid_.diagHalf(ca) + grid_.diagHalf(cb);
 }
 
 void DStarLite::reset(int start, int goal) {
@@ -21,44 +97,48 @@ void DStarLite::reset(int start, int goal) {
     node_[static_cast<std::size_t>(c)] = {kInf, kInf};
     parent_[static_cast<std::size_t>(c)] = kNoParent;
   });
-  start_ = last_ = start;
+  start_cell_ = start;
+  goal_cell_ = goal;
   sx_ = grid_.cellX(start);
   sy_ = grid_.cellY(start);
-  goal_ = goal;
+  start_ = last_ = ensure(sx_, sy_);
+  goal_ = ensureCell(goal);
   km_ = 0.0;
   next_target_ = 0;
   only_dearer_ = false;
   forgetPath();
-  node_[static_cast<std::size_t>(goal)].rhs = 0.0;
-  open_.push(goal, calculateKey(goal, grid_.cellX(goal), grid_.cellY(goal)));
+  node_[static_cast<std::size_t>(goal_)].rhs = 0.0;
+  open_.push(goal_, calculateKey(goal_, grid_.cellX(goal), grid_.cellY(goal)));
   stats_ = {};
 }
 
 void DStarLite::moveStart(int start) {
-  start_ = start;
+  start_cell_ = start;
   sx_ = grid_.cellX(start);
   sy_ = grid_.cellY(start);
+  start_ = ensure(sx_, sy_);
 }
 
 void DStarLite::setTargets(const std::vector<int>& cells) {
   targets_.clear();
   for (const int c : cells) {
     if (c < 0 || c >= grid_.size()) continue;  // never consistent-finite: skip
-    targets_.push_back({c, grid_.cellX(c), grid_.cellY(c)});
+    const int x = grid_.cellX(c), y = grid_.cellY(c);
+    targets_.push_back({ensure(x, y), x, y});
   }
 }
 
 // Lazily, as in the paper: k_m grows when costs change or a plan starts.
 inline void DStarLite::shiftKeys() {
   if (start_ == last_) return;
-  km_ += grid_.heuristic(last_, start_);
+  km_ += grid_.heuristic(tiles_.x(last_), tiles_.y(last_), sx_, sy_);
   last_ = start_;
 }
 
 inline double DStarLite::bestRhs(int s, int x, int y, std::uint8_t* dir) const {
   double best = kInf;
   int best_d = kNoParent;
-  grid_.forEachEdge(cells_.data(), s, x, y, [&](int d, int n, double c) {
+  forEachEdge(s, x, y, [&](int d, int n, double c) {
     const double v = c + node_[static_cast<std::size_t>(n)].g;
     if (v < best) {
       best = v;
@@ -80,7 +160,11 @@ inline void DStarLite::updateVertex(int s, int x, int y) {
 void DStarLite::cellsChanged(const std::vector<int>& cells) {
   if (!initialized()) {  // no search to repair: the copy of the costs only
     for (const int c : cells)
-      if (c >= 0 && c < grid_.size()) cells_[static_cast<std::size_t>(c)] = grid_.at(c);
+      if (c >= 0 && c < grid_.size()) {
+        const int x = grid_.cellX(c), y = grid_.cellY(c);
+        const Cost v = grid_.at(x, y);
+        if (v != cells_[static_cast<std::size_t>(find(x, y))]) cells_[static_cast<std::size_t>(ensure(x, y))] = v;
+      }
     return;
   }
   shiftKeys();
@@ -89,23 +173,28 @@ void DStarLite::cellsChanged(const std::vector<int>& cells) {
   // All the new costs first: each edge is then tested on its final cost, and a vertex that
   // several changes touch is re-evaluated once (an obstacle appears as a block of cells).
   changes_.clear();
-  for (const int c : cells) {
-    if (c < 0 || c >= n_cells) continue;
-    const std::size_t ci = static_cast<std::size_t>(c);
-    const Cost old_c = cells_[ci], new_c = grid_.at(c);
-    if (old_c == new_c) continue;  // a duplicate, or not changed
-    cells_[ci] = new_c;
+  for (const int cell : cells) {
+    if (cell < 0 || cell >= n_cells) continue;
+    const int x = grid_.cellX(cell), y = grid_.cellY(cell);
+    const Cost new_c = grid_.at(x, y);
+    int c = find(x, y);
+    if (cells_[static_cast<std::size_t>(c)] == new_c) continue;  // a duplicate, or not changed
+    // Every vertex the loops below may write is the cell or one of its neighbours.
+    if (tiles_.slotOf(c) == 0) c = ensure(x, y);
+    ensureAround(c, x, y);
     // The loops below read this cell's 3 x 3 block: prefetched now, since changed cells are
-    // mostly new to the planner (a sensor's frontier) and cold in the cache (up to 13 % faster).
-    const std::size_t wu = static_cast<std::size_t>(w_);
-    if (ci > wu && ci + wu + 1 < node_.size()) {
-      for (const std::size_t r : {ci - wu, ci, ci + wu}) {
-        __builtin_prefetch(&node_[r - 1]);
-        __builtin_prefetch(&node_[r + 1]);
-        __builtin_prefetch(&parent_[r]);
-        __builtin_prefetch(&cells_[r]);
+    // mostly new to the planner (a sensor's frontier) and cold in the cache (up to 13 % faster;
+    // a later allocation may move the pools, which only wastes a prefetch).
+    if (tiles_.tileInterior(c))
+      for (const int r : {c - off_[2], c, c + off_[2]}) {
+        __builtin_prefetch(&node_[static_cast<std::size_t>(r - 1)]);
+        __builtin_prefetch(&node_[static_cast<std::size_t>(r + 1)]);
+        __builtin_prefetch(&parent_[static_cast<std::size_t>(r)]);
+        __builtin_prefetch(&cells_[static_cast<std::size_t>(r)]);
       }
-    }
+    const std::size_t ci = static_cast<std::size_t>(c);
+    const Cost old_c = cells_[ci];
+    cells_[ci] = new_c;
     if (grid_.multiplier(old_c) != grid_.multiplier(new_c))
       changes_.push_back({c, old_c});  // else (unknown -> free) no edge changes
   }
@@ -138,7 +227,7 @@ void DStarLite::cellsChanged(const std::vector<int>& cells) {
         return;
       }
       if (!cheaper || (p & kRecompute)) return;
-      const double r = grid_.edgeCost(cells_.data(), u, dir, v) + node_[static_cast<std::size_t>(v)].g;
+      const double r = edgeCost(u, tiles_.x(u), tiles_.y(u), dir, v) + node_[static_cast<std::size_t>(v)].g;
       Node& nu = node_[static_cast<std::size_t>(u)];
       if (r < nu.rhs) {
         touch(u);
@@ -146,24 +235,28 @@ void DStarLite::cellsChanged(const std::vector<int>& cells) {
         p = static_cast<std::uint8_t>((p & ~kDirMask) | dir);
       }
     };
-    // in(d): the neighbour in direction d is inside the grid.
-    const auto scan = [&](auto in) {
+    const int x = tiles_.x(c), y = tiles_.y(c);
+    int nb[8];  // the neighbours' addresses, -1 outside the grid
+    bool interior = true;
+    for (int d = 0; d < 8; ++d) {
+      nb[d] = neighbour(c, x, y, d);
+      interior = interior && nb[d] >= 0;
+    }
+    const auto scan = [&]() {
       if (node_[ci].g < kInf) {  // c's g before the change (a new lethal cell is settled below)
         for (int d = 0; d < 8; ++d)
-          if (in(d)) edge(c + grid_.offset(d), (d + 4) & 7, c);
+          if (nb[d] >= 0) edge(nb[d], (d + 4) & 7, c);
       }
       if (!toggles) return;
       for (int k = 0; k < 8; k += 2) {  // the orthogonal neighbours k and k + 2 (E-N, N-W, W-S, S-E)
-        if (!in(k) || !in((k + 2) & 7)) continue;
-        const int a = c + grid_.offset(k), b = c + grid_.offset((k + 2) & 7);
+        const int a = nb[k], b = nb[(k + 2) & 7];
+        if (a < 0 || b < 0) continue;
         // a -> b is the diagonal k + 3 (E -> N is (-1, +1), direction 3), b -> a its opposite.
         const int dab = (k + 3) & 7;
         edge(a, dab, b);
         edge(b, (dab + 4) & 7, a);
       }
     };
-    const int x = c % w_, y = c / w_;
-    const bool interior = grid_.interior(x, y);
     if (interior && !cheaper) {
       // The common case, as scan() but only the parent tests: a tail's rhs came through a
       // changed edge if its parent is c or, if c's lethality toggles, for an orthogonal
@@ -171,12 +264,9 @@ void DStarLite::cellsChanged(const std::vector<int>& cells) {
       // All eight tested at once: neighbour d's parent byte in byte d of a word, compared
       // bytewise (a marked byte, kRecompute, never matches).
       if (node_[ci].g < kInf || toggles) {
-        const std::uint8_t* above = &parent_[ci + static_cast<std::size_t>(w_)];  // y + 1: directions 3 2 1
-        const std::uint8_t* row = &parent_[ci];
-        const std::uint8_t* below = &parent_[ci - static_cast<std::size_t>(w_)];  // y - 1: directions 5 6 7
-        const auto b = [](std::uint8_t v, int d) { return static_cast<std::uint64_t>(v) << (8 * d); };
-        const std::uint64_t word = b(row[1], 0) | b(above[1], 1) | b(above[0], 2) | b(above[-1], 3) | b(row[-1], 4) |
-                                   b(below[-1], 5) | b(below[0], 6) | b(below[1], 7);
+        std::uint64_t word = 0;
+        for (int d = 0; d < 8; ++d)
+          word |= static_cast<std::uint64_t>(parent_[static_cast<std::size_t>(nb[d])]) << (8 * d);
         constexpr std::uint64_t kMask = 0x0101010101010101ull * (kDirMask | kRecompute), kLow = 0x7f7f7f7f7f7f7f7full;
         const auto zeroBytes = [](std::uint64_t v) {
           return ~(((v & kLow) + kLow) | v | kLow);
@@ -189,18 +279,13 @@ void DStarLite::cellsChanged(const std::vector<int>& cells) {
         std::uint64_t hit = zeroBytes(m ^ kThrough);
         if (toggles) hit |= (zeroBytes(m ^ kCorner3) | zeroBytes(m ^ kCorner5)) & kEven;
         for (; hit; hit &= hit - 1) {
-          const int u = c + grid_.offset(__builtin_ctzll(hit) >> 3);
+          const int u = nb[__builtin_ctzll(hit) >> 3];
           touch(u);
           parent_[static_cast<std::size_t>(u)] |= kRecompute;
         }
       }
-    } else if (interior) {
-      scan([](int) { return true; });
     } else {
-      scan([&](int d) {
-        return grid_.inside(x + CostGrid::kDx[static_cast<std::size_t>(d)],
-                            y + CostGrid::kDy[static_cast<std::size_t>(d)]);
-      });
+      scan();
     }
     // c's own rhs: dearer edges cannot lower an infinite one; a new lethal cell that a search
     // reached is settled.
@@ -211,7 +296,7 @@ void DStarLite::cellsChanged(const std::vector<int>& cells) {
     }
   }
   for (const Touched& t : touched_) {
-    const int u = t.cell, ux = u % w_, uy = u / w_;
+    const int u = t.cell, ux = tiles_.x(u), uy = tiles_.y(u);
     const std::size_t ui = static_cast<std::size_t>(u);
     Node& nu = node_[ui];
     std::uint8_t& p = parent_[ui];
@@ -240,9 +325,10 @@ bool keyNotAbove(const Key& a, const Key& top) { return !(top < a); }
 }  // namespace
 
 bool DStarLite::exact(int cell) const {
-  const Node& n = node_[static_cast<std::size_t>(cell)];
+  const int a = find(cell);
+  const Node& n = node_[static_cast<std::size_t>(a)];
   if (n.g != n.rhs) return false;
-  return open_.empty() || keyNotAbove(calculateKey(cell, grid_.cellX(cell), grid_.cellY(cell)), open_.topKey());
+  return open_.empty() || keyNotAbove(calculateKey(a, grid_.cellX(cell), grid_.cellY(cell)), open_.topKey());
 }
 
 inline bool DStarLite::satisfied(int s, int x, int y) const {
@@ -266,16 +352,17 @@ bool DStarLite::standsStill(int c) {
   const std::size_t ci = static_cast<std::size_t>(c);
   const Node& n = node_[ci];
   if (n.g == kInf || n.g != n.rhs) return false;
-  const Key then{n.g + grid_.heuristic(searched_sx_, searched_sy_, grid_.cellX(c), grid_.cellY(c)) + searched_km_, n.g};
+  const Key then{n.g + grid_.heuristic(searched_sx_, searched_sy_, tiles_.x(c), tiles_.y(c)) + searched_km_, n.g};
   if (searched_top_ < then) return false;
   const std::size_t first = walk_.size();
-  for (int v = c, steps = 0;; v += grid_.offset(parent_[static_cast<std::size_t>(v)] & kDirMask)) {
+  const std::size_t max_steps = node_.size();
+  for (int v = c, steps = 0;; v = neighbour(v, parent_[static_cast<std::size_t>(v)] & kDirMask)) {
     const std::size_t vi = static_cast<std::size_t>(v);
     if (parent_[vi] & kTouched || (!path_changed_ && on_path_[vi])) break;  // verified by an earlier walk
     const Node& nv = node_[vi];
     // Consistent (g == rhs) means not queued: checkInvariants() holds that.
     if (nv.g == kInf || nv.g != nv.rhs || (v != goal_ && (parent_[vi] & kDirMask) >= kNoParent) ||
-        ++steps > grid_.size()) {
+        static_cast<std::size_t>(++steps) > max_steps) {
       for (std::size_t i = first; i < walk_.size(); ++i) parent_[static_cast<std::size_t>(walk_[i])] &= ~kTouched;
       walk_.resize(first);
       return false;
@@ -326,13 +413,13 @@ bool DStarLite::plan() {
   forgetPath();  // a search may change it
   // What this replan expands has keys below the start's (about): the queue's hot part.
   open_.setSplit(calculateKey(start_, sx_, sy_));
-  const Cost* cells = cells_.data();
   for (;;) {
     next_target_ = 0;
     while (!open_.empty() && needsWork()) {
       const int u = open_.top();
       const std::size_t ui = static_cast<std::size_t>(u);
-      const int ux = u % w_, uy = u / w_;
+      const int ux = tiles_.x(u), uy = tiles_.y(u);
+      ensureAround(u, ux, uy);  // before any reference into the pools
       const Key k_old = open_.topKey(), k_new = calculateKey(u, ux, uy);
       ++stats_.expansions;
       Node& nu = node_[ui];
@@ -344,7 +431,7 @@ bool DStarLite::plan() {
         open_.pop();
         const double gu = nu.g;
         // Symmetric: c(s, u). Edge costs are > 0: the goal's rhs (0) is never lowered.
-        grid_.forEachEdge(cells, u, ux, uy, [&](int d, int s, double c) {
+        forEachEdge(u, ux, uy, [&](int d, int s, double c) {
           Node& ns = node_[static_cast<std::size_t>(s)];
           if (c + gu < ns.rhs) {
             ns.rhs = c + gu;
@@ -356,15 +443,15 @@ bool DStarLite::plan() {
       } else {  // underconsistent: raise
         nu.g = kInf;
         ++stats_.raised;
-        const bool interior = grid_.interior(ux, uy);
+        const bool interior = tiles_.tileInterior(u);
         updateVertex(u, ux, uy);
         // The neighbours whose rhs came through u (never the goal: it has no parent). A
         // parent's edge is finite: no edge costs needed to find them.
         for (int d = 0; d < 8; ++d) {
           const int x = ux + CostGrid::kDx[static_cast<std::size_t>(d)],
                     y = uy + CostGrid::kDy[static_cast<std::size_t>(d)];
-          if (!interior && !grid_.inside(x, y)) continue;
-          const int s = u + grid_.offset(d);
+          const int s = interior ? u + off_[static_cast<std::size_t>(d)] : neighbour(u, ux, uy, d);
+          if (s < 0) continue;
           std::uint8_t& p = parent_[static_cast<std::size_t>(s)];
           if (p != ((d + 4) & 7)) continue;
           Node& ns = node_[static_cast<std::size_t>(s)];
@@ -393,13 +480,13 @@ bool DStarLite::path(std::vector<int>* cells) const {
   cells->clear();
   if (!initialized() || !reachable()) return false;
   int cur = start_;
-  cells->push_back(cur);
-  for (int steps = 0; cur != goal_; ++steps) {
-    if (steps > grid_.size()) return false;
+  cells->push_back(start_cell_);
+  for (std::size_t steps = 0; cur != goal_; ++steps) {
+    if (steps > node_.size()) return false;
     double best = kInf;
     int next = -1;
     const std::uint8_t parent = parent_[static_cast<std::size_t>(cur)];
-    grid_.forEachEdge(cells_.data(), cur, cur % w_, cur / w_, [&](int d, int n, double c) {
+    forEachEdge(cur, tiles_.x(cur), tiles_.y(cur), [&](int d, int n, double c) {
       const double v = c + node_[static_cast<std::size_t>(n)].g;
       if (v < best || (v == best && d == parent)) {  // a tie: the parent's (a path that stood is this one)
         best = v;
@@ -408,31 +495,55 @@ bool DStarLite::path(std::vector<int>* cells) const {
     });
     if (next < 0) return false;
     cur = next;
-    cells->push_back(cur);
+    cells->push_back(cellOf(cur));
   }
   return true;
 }
 
 std::size_t DStarLite::bytes() const {
-  return node_.capacity() * sizeof(Node) + parent_.capacity() + on_path_.capacity() + cells_.capacity() * sizeof(Cost) +
-         open_.bytes() + targets_.capacity() * sizeof(Target) + changes_.capacity() * sizeof(changes_[0]) +
+  return tiles_.bytes() + node_.bytes() + parent_.bytes() + on_path_.bytes() + cells_.bytes() + open_.bytes() +
+         targets_.capacity() * sizeof(Target) + changes_.capacity() * sizeof(changes_[0]) +
          touched_.capacity() * sizeof(Touched);
 }
 
 std::string DStarLite::checkInvariants() const {
-  for (int s = 0; s < grid_.size(); ++s) {
+  const auto check = [&](int x, int y) -> std::string {
+    const int cell = grid_.index(x, y), s = find(x, y);
     const Node& n = node_[static_cast<std::size_t>(s)];
     std::uint8_t dir = kNoParent;
-    const double want = s == goal_ ? 0.0 : bestRhs(s, s % w_, s / w_, &dir);
+    const double want = s == goal_ ? 0.0 : bestRhs(s, x, y, &dir);
     if (n.rhs != want)
-      return "cell " + std::to_string(s) + ": rhs " + std::to_string(n.rhs) + " != " + std::to_string(want);
+      return "cell " + std::to_string(cell) + ": rhs " + std::to_string(n.rhs) + " != " + std::to_string(want);
     const std::uint8_t p = parent_[static_cast<std::size_t>(s)];
+    const int succ = p < kNoParent ? neighbour(s, x, y, p) : -1;
     if (want == kInf || s == goal_
             ? p != kNoParent
-            : p >= kNoParent || n.rhs != grid_.edgeCost(cells_.data(), s, p, s + grid_.offset(p)) +
-                                             node_[static_cast<std::size_t>(s + grid_.offset(p))].g)
-      return "cell " + std::to_string(s) + ": rhs does not come through its parent direction";
-    if ((n.g != n.rhs) != open_.contains(s)) return "cell " + std::to_string(s) + ": queued iff inconsistent violated";
+            : succ < 0 || n.rhs != edgeCost(s, x, y, p, succ) + node_[static_cast<std::size_t>(succ)].g)
+      return "cell " + std::to_string(cell) + ": rhs does not come through its parent direction";
+    if ((n.g != n.rhs) != open_.contains(s))
+      return "cell " + std::to_string(cell) + ": queued iff inconsistent violated";
+    return "";
+  };
+  // Every cell of an allocated tile, and every cell of an unallocated one next to it (its
+  // default state, rhs infinite, must hold: no allocated cell with a finite g borders it).
+  // The other cells of unallocated tiles see only default cells.
+  const int t = tiles_.tileSize();
+  for (int slot = 1; slot < tiles_.slots(); ++slot) {
+    const int x0 = tiles_.originX(slot), y0 = tiles_.originY(slot);
+    for (int y = y0 - 1; y <= y0 + t; ++y)
+      for (int x = x0 - 1; x <= x0 + t; ++x) {
+        if (!grid_.inside(x, y)) continue;
+        const bool own = x >= x0 && y >= y0 && x < x0 + t && y < y0 + t;
+        if (!own && tiles_.slot(x, y) != 0) continue;  // checked with its own tile
+        const std::string err = check(x, y);
+        if (!err.empty()) return err;
+      }
+  }
+  for (int l = 0; l < tiles_.tileCells(); ++l) {
+    const std::size_t li = static_cast<std::size_t>(l);
+    if (node_[li].g != kInf || node_[li].rhs != kInf || parent_[li] != kNoParent || cells_[li] != kUnknown ||
+        on_path_[li] != 0 || open_.contains(l))
+      return "the default tile was written at " + std::to_string(l);
   }
   return "";
 }
