@@ -235,12 +235,18 @@ void DStarLite::cellsChanged(const std::vector<int>& cells) {
         p = static_cast<std::uint8_t>((p & ~kDirMask) | dir);
       }
     };
-    const int x = tiles_.x(c), y = tiles_.y(c);
-    int nb[8];  // the neighbours' addresses, -1 outside the grid
-    bool interior = true;
-    for (int d = 0; d < 8; ++d) {
-      nb[d] = neighbour(c, x, y, d);
-      interior = interior && nb[d] >= 0;
+    // The neighbours' addresses (-1 outside the grid): off_ inside a tile, else looked up.
+    const bool in_tile = tiles_.tileInterior(c);
+    int nb[8];
+    bool interior = true;  // all eight inside the grid
+    if (in_tile) {
+      for (int d = 0; d < 8; ++d) nb[d] = c + off_[static_cast<std::size_t>(d)];
+    } else {
+      const int x = tiles_.x(c), y = tiles_.y(c);
+      for (int d = 0; d < 8; ++d) {
+        nb[d] = neighbour(c, x, y, d);
+        interior = interior && nb[d] >= 0;
+      }
     }
     const auto scan = [&]() {
       if (node_[ci].g < kInf) {  // c's g before the change (a new lethal cell is settled below)
@@ -264,9 +270,17 @@ void DStarLite::cellsChanged(const std::vector<int>& cells) {
       // All eight tested at once: neighbour d's parent byte in byte d of a word, compared
       // bytewise (a marked byte, kRecompute, never matches).
       if (node_[ci].g < kInf || toggles) {
+        const auto b = [](std::uint8_t v, int d) { return static_cast<std::uint64_t>(v) << (8 * d); };
         std::uint64_t word = 0;
-        for (int d = 0; d < 8; ++d)
-          word |= static_cast<std::uint64_t>(parent_[static_cast<std::size_t>(nb[d])]) << (8 * d);
+        if (in_tile) {                                                                   // three rows of the tile
+          const std::uint8_t* above = &parent_[ci + static_cast<std::size_t>(off_[2])];  // y + 1: directions 3 2 1
+          const std::uint8_t* row = &parent_[ci];
+          const std::uint8_t* below = &parent_[ci - static_cast<std::size_t>(off_[2])];  // y - 1: directions 5 6 7
+          word = b(row[1], 0) | b(above[1], 1) | b(above[0], 2) | b(above[-1], 3) | b(row[-1], 4) | b(below[-1], 5) |
+                 b(below[0], 6) | b(below[1], 7);
+        } else {
+          for (int d = 0; d < 8; ++d) word |= b(parent_[static_cast<std::size_t>(nb[d])], d);
+        }
         constexpr std::uint64_t kMask = 0x0101010101010101ull * (kDirMask | kRecompute), kLow = 0x7f7f7f7f7f7f7f7full;
         const auto zeroBytes = [](std::uint64_t v) {
           return ~(((v & kLow) + kLow) | v | kLow);
