@@ -5,10 +5,12 @@
 // that window makes no step longer or dearer, and the window's optimum is the map's.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 
 #include "damn_planners/astar.h"
 #include "damn_planners/dstar_lite.h"
+#include "damn_planners/obstacle_grid.h"
 #include "reference.h"
 
 namespace damn_planners {
@@ -178,6 +180,45 @@ TEST(TiledMap, GoalFarInUnknownSpace) {
   EXPECT_PRED2(same, pathCost(grid, path), want);
   for (const int c : path) EXPECT_FALSE(grid.lethal(c));
   EXPECT_LE(grid.tiles().allocatedTiles(), 2);  // the wall's: the search wrote only the planner's
+}
+
+// An obstacle grid with no origin (the nodelets' default): 8.2 km square of 0.25 m cells,
+// nothing until placed on the first pose, then centred there; points far apart allocate only
+// their tiles, and the cells line up with the map frame's 0.25 m lattice.
+TEST(TiledMap, ObstacleGridCentredOnTheFirstPose) {
+  ObstacleGridParams p;
+  p.centre_on_first_pose = true;
+  p.width = p.height = (1 << 15) * p.resolution;
+  p.origin_x = p.origin_y = std::nan("");
+  p.min_hits = 1;
+  ASSERT_EQ(p.check(), "");
+  ObstacleGrid grid(p);
+  EXPECT_FALSE(grid.placed());
+  EXPECT_EQ(grid.cellAt(0, 0), -1);
+  grid.addScan({{1.0, 1.0}});  // before the first pose: ignored
+  EXPECT_EQ(grid.obstacleCells(), 0u);
+  ASSERT_TRUE(grid.placeAround(1234.56, -789.01));
+  EXPECT_TRUE(grid.placed());
+  EXPECT_TRUE(grid.placeAround(0, 0));  // placed once: unchanged
+  const int centre = grid.cellAt(1234.56, -789.01);
+  ASSERT_GE(centre, 0);
+  EXPECT_NEAR(grid.grid().cellX(centre), 1 << 14, 1);
+  EXPECT_NEAR(grid.grid().cellY(centre), 1 << 14, 1);
+  const WorldPoint c = grid.centre(centre);
+  EXPECT_NEAR(std::fmod(c.x - 0.125 + 1e6, 0.25), 0.0, 1e-6);  // a cell of the 0.25 m lattice
+  // 4 km east and 4 km west of the first pose: both in the grid; only their tiles exist.
+  grid.addScan({{1234.56 + 4000, -789.01}, {1234.56 - 4000, -789.01}});
+  EXPECT_EQ(grid.obstacleCells(), 2u);
+  EXPECT_TRUE(grid.grid().lethal(grid.cellAt(1234.56 + 4000, -789.01)));
+  EXPECT_GE(grid.grid().tiles().allocatedTiles(), 2);
+  EXPECT_LE(grid.grid().tiles().allocatedTiles(), 8);   // the inflation discs may cross a seam
+  EXPECT_EQ(grid.cellAt(1234.56 + 4200, -789.01), -1);  // beyond 4096 m: outside
+  // A copy (the OMPL behavior's snapshot) keeps the placement and the cells.
+  ObstacleGrid copy = grid;
+  EXPECT_TRUE(copy.placed());
+  EXPECT_EQ(copy.cellAt(1234.56, -789.01), centre);
+  EXPECT_TRUE(copy.grid().lethal(copy.cellAt(1234.56 + 4000, -789.01)));
+  EXPECT_LT(grid.grid().bytes(), 2u * 1024 * 1024);
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include <nav_msgs/Path.h>
 #include <pluginlib/class_list_macros.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -133,19 +134,30 @@ class DStarBehaviorNodelet : public damn_behaviors::Behavior {
       m.header.stamp = now;
       m.header.frame_id = input_.frame();
       const CostGrid& g = grid_->grid();
-      m.info.resolution = static_cast<float>(grid_->resolution());
-      m.info.width = static_cast<std::uint32_t>(g.width());
-      m.info.height = static_cast<std::uint32_t>(g.height());
-      m.info.origin.position.x = grid_params_.origin_x;
-      m.info.origin.position.y = grid_params_.origin_y;
-      m.info.origin.orientation.w = 1.0;
-      m.data.resize(static_cast<std::size_t>(g.size()));
-      for (int i = 0; i < g.size(); ++i) {
-        const Cost c = g.at(i);
-        m.data[static_cast<std::size_t>(i)] = c == kUnknown  ? -1
-                                              : c == kLethal ? 100
-                                                             : static_cast<std::int8_t>(c * 99 / kMaxWeighted);
+      // The bounding box of the allocated tiles (a grid that follows the vehicle is 8 km
+      // square, almost all of it unknown).
+      const TileDirectory& t = g.tiles();
+      int x0 = g.width(), y0 = g.height(), x1 = 0, y1 = 0;
+      for (int s = 1; s < t.slots(); ++s) {
+        x0 = std::min(x0, t.originX(s));
+        y0 = std::min(y0, t.originY(s));
+        x1 = std::max(x1, std::min(g.width(), t.originX(s) + t.tileSize()));
+        y1 = std::max(y1, std::min(g.height(), t.originY(s) + t.tileSize()));
       }
+      if (x1 <= x0 || y1 <= y0) x0 = y0 = 0, x1 = y1 = 1;  // nothing seen: one unknown cell
+      m.info.resolution = static_cast<float>(grid_->resolution());
+      m.info.width = static_cast<std::uint32_t>(x1 - x0);
+      m.info.height = static_cast<std::uint32_t>(y1 - y0);
+      m.info.origin.position.x = grid_->params().origin_x + x0 * grid_->resolution();
+      m.info.origin.position.y = grid_->params().origin_y + y0 * grid_->resolution();
+      m.info.origin.orientation.w = 1.0;
+      m.data.resize(static_cast<std::size_t>(x1 - x0) * static_cast<std::size_t>(y1 - y0));
+      std::size_t k = 0;
+      for (int y = y0; y < y1; ++y)
+        for (int x = x0; x < x1; ++x) {
+          const Cost c = g.at(x, y);
+          m.data[k++] = c == kUnknown ? -1 : c == kLethal ? 100 : static_cast<std::int8_t>(c * 99 / kMaxWeighted);
+        }
       costmap_pub_.publish(m);
     }
   }

@@ -15,6 +15,16 @@ void PlannerInput::configure(ros::NodeHandle& pnh, const std::string& name, Obst
   using damn_common::readParam;
   name_ = name;
   readParam(pnh, "resolution", &grid->resolution);
+  // A fixed grid if any of its bounds is given (as before); else one that follows the
+  // vehicle: ~extent m square (2^15 cells of the resolution by default, 8.2 km at 0.25 m)
+  // centred on the first pose, stored in tiles where something was seen.
+  grid->centre_on_first_pose =
+      !pnh.hasParam("origin_x") && !pnh.hasParam("origin_y") && !pnh.hasParam("width") && !pnh.hasParam("height");
+  if (grid->centre_on_first_pose) {
+    double extent = (1 << 15) * grid->resolution;
+    readParam(pnh, "extent", &extent);
+    grid->width = grid->height = extent;
+  }
   readParam(pnh, "origin_x", &grid->origin_x);
   readParam(pnh, "origin_y", &grid->origin_y);
   readParam(pnh, "width", &grid->width);
@@ -39,7 +49,24 @@ void PlannerInput::start(ros::NodeHandle& nh, const tf2_ros::Buffer& tf, Obstacl
   map_sub_ = nh.subscribe("map", 1, &PlannerInput::onMap, this);
 }
 
+bool PlannerInput::placeGrid() {
+  if (grid_->placed()) return true;
+  damn_common::Pose2D p;
+  std::string why;
+  if (!damn_common::lookupPose2D(*tf_, sources_.frame(), sources_.baseFrame(), &p, &why)) return false;
+  grid_->placeAround(p.x, p.y);
+  ROS_INFO("%s: grid of %.0f x %.0f m centred on the first pose (%.1f, %.1f) in %s", name_.c_str(),
+           grid_->params().width, grid_->params().height, p.x, p.y, sources_.frame().c_str());
+  if (pending_map_) {  // a prior map that came first
+    const nav_msgs::OccupancyGrid::ConstPtr map = pending_map_;
+    pending_map_.reset();
+    onMap(map);
+  }
+  return true;
+}
+
 void PlannerInput::onObstacles(const std::vector<damn_common::Point2f>& points) {  // map frame
+  if (!placeGrid()) return;  // no pose yet: nowhere to put the grid
   std::vector<WorldPoint> world(points.size());
   for (std::size_t i = 0; i < points.size(); ++i) world[i] = {points[i].x, points[i].y};
   grid_->addScan(world);
@@ -47,6 +74,10 @@ void PlannerInput::onObstacles(const std::vector<damn_common::Point2f>& points) 
 }
 
 void PlannerInput::onMap(const nav_msgs::OccupancyGrid::ConstPtr& msg) {
+  if (!placeGrid()) {  // kept until the first pose places the grid
+    pending_map_ = msg;
+    return;
+  }
   const auto& info = msg->info;
   if (!msg->header.frame_id.empty() && msg->header.frame_id != sources_.frame())
     return report_("map", "frame '" + msg->header.frame_id + "' is not " + sources_.frame());
@@ -71,7 +102,10 @@ void PlannerInput::onMap(const nav_msgs::OccupancyGrid::ConstPtr& msg) {
 
 bool PlannerInput::pose(damn_common::Pose2D* out) {
   std::string why;
-  if (damn_common::lookupPose2D(*tf_, sources_.frame(), sources_.baseFrame(), out, &why)) return true;
+  if (damn_common::lookupPose2D(*tf_, sources_.frame(), sources_.baseFrame(), out, &why)) {
+    placeGrid();
+    return true;
+  }
   ROS_WARN_THROTTLE(5.0, "%s: no %s -> %s transform yet: %s", name_.c_str(), sources_.frame().c_str(),
                     sources_.baseFrame().c_str(), why.c_str());
   return false;

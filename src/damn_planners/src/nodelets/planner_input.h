@@ -21,7 +21,8 @@ namespace damn_planners {
 
 class PlannerInput {
  public:
-  // Reads ~resolution, ~origin_x, ~origin_y, ~width, ~height, ~cost_radius, ~min_hits,
+  // Reads ~resolution, ~origin_x, ~origin_y, ~width, ~height (none of them: a grid of
+  // ~extent m square centred on the first pose), ~cost_radius, ~min_hits,
   // ~cost_weight, ~unknown_cost into *grid and ~half_width, ~margin into the two doubles
   // (unchanged where not set; the caller validates), then the sensor inputs' parameters
   // (~clouds, ~scans, ~map_frame = map, ~base_frame, ~max_range, ~voxel, ~ground,
@@ -36,7 +37,8 @@ class PlannerInput {
   // for takeChanged().
   void start(ros::NodeHandle& nh, const tf2_ros::Buffer& tf, ObstacleGrid* grid, damn_common::ReportFn report,
              bool discard_changes);
-  // The vehicle pose in the map frame from tf; false (a throttled warning) if unknown.
+  // The vehicle pose in the map frame from tf; false (a throttled warning) if unknown. The
+  // first one places a grid that follows the vehicle.
   bool pose(damn_common::Pose2D* out);
   const std::string& frame() const { return sources_.frame(); }
   std::uint64_t clouds() const { return sources_.messages(); }  // clouds and scans
@@ -48,6 +50,8 @@ class PlannerInput {
  private:
   void onObstacles(const std::vector<damn_common::Point2f>& points);
   void onMap(const nav_msgs::OccupancyGrid::ConstPtr& msg);
+  // Places a grid without an origin on the vehicle's pose (tf); true if placed.
+  bool placeGrid();
 
   damn_behaviors::ObstacleSources sources_;
   std::string name_;
@@ -56,6 +60,7 @@ class PlannerInput {
   damn_common::ReportFn report_;
   bool discard_changes_ = false;
   ros::Subscriber map_sub_;
+  nav_msgs::OccupancyGrid::ConstPtr pending_map_;  // arrived before the grid was placed
   std::uint64_t maps_ = 0, map_obstacles_ = 0;
 };
 
