@@ -56,11 +56,7 @@ goal_seeking:
   arrival_radius: 3.0
 dstar:
   rate: 2.0              # Hz, a deliberative behavior
-  resolution: 0.25       # m per cell
-  origin_x: -100.0       # m, grid corner in the map frame
-  origin_y: -100.0
-  width: 200.0           # m
-  height: 200.0          # m
+  resolution: 0.25       # m per cell; no origin/width/height: 8.2 km square centred on the first pose, tiled
   half_width: 1.0        # m, vehicle half-width ...
   margin: 0.3            # m ... plus margin = lethal inflation around obstacles
   cost_radius: 2.0       # m beyond the inflation over which the cost falls to 0
@@ -72,10 +68,6 @@ dstar:
 ompl:
   rate: 4.0              # Hz: pure pursuit on the current path; OMPL plans on its own thread when needed
   resolution: 0.25       # m per cell; the grid as dstar's
-  origin_x: -100.0
-  origin_y: -100.0
-  width: 200.0
-  height: 200.0
   half_width: 1.0
   margin: 0.3
   turning_radius: 5.0    # m (1 / 0.2, the turn space's limit)
