@@ -299,6 +299,15 @@ void VoteHistogramDisplay::updateVisibility() {
   command_color_property_->setHidden(!settings_.show_command && !settings_.show_text);
   command_width_property_->setHidden(!settings_.show_command);
   text_size_property_->setHidden(!settings_.show_text);
+  // A coupled state has no bars (4941 options): their properties do not apply.
+  for (rviz::Property* bars :
+       std::initializer_list<rviz::Property*>{show_combined_property_, show_smoothed_property_, behaviors_property_,
+                                              height_scale_property_, bar_width_property_})
+    bars->setHidden(grid);
+  if (grid) {
+    bar_mode_property_->setHidden(true);
+    scaling_property_->setHidden(true);
+  }
 }
 
 void VoteHistogramDisplay::processMessage(const damn_msgs::ArbiterState::ConstPtr& msg) {
