@@ -18,21 +18,15 @@
 #include <string>
 #include <vector>
 
+#include "bench_stats.h"
 #include "damn_planners/dstar_lite.h"
 
 using namespace damn_planners;
 
+using bench::ms;
+using bench::percentile;
+
 namespace {
-
-double ms(std::chrono::steady_clock::time_point a, std::chrono::steady_clock::time_point b) {
-  return std::chrono::duration<double, std::milli>(b - a).count();
-}
-
-double percentile(std::vector<double> v, double p) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  return v[std::min(v.size() - 1, static_cast<std::size_t>(p * static_cast<double>(v.size())))];
-}
 
 // kB of a /proc/self/status field (VmRSS, VmHWM).
 long statusKb(const char* field) {

@@ -17,23 +17,16 @@
 #include <string>
 #include <vector>
 
+#include "bench_stats.h"
 #include "damn_planners/astar.h"
 #include "damn_planners/dstar_lite.h"
 
 using namespace damn_planners;
 
+using bench::ms;
+using bench::percentile;
+
 namespace {
-
-double ms(std::chrono::steady_clock::time_point a, std::chrono::steady_clock::time_point b) {
-  return std::chrono::duration<double, std::milli>(b - a).count();
-}
-
-double percentile(std::vector<double> v, double p) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const std::size_t i = std::min(v.size() - 1, static_cast<std::size_t>(std::ceil(p * v.size())) - (p > 0 ? 1 : 0));
-  return v[i];
-}
 
 // One D* Lite planner's replans (moveStart + cellsChanged + plan, timed together) and figures.
 struct Run {
