@@ -125,3 +125,25 @@ TEST(CoupledVotes, LimitTurnRefusesASharpTurnOnlyAtSpeedsTooHighForIt) {
     for (std::size_t j = 0; j < ns; ++j) ASSERT_FLOAT_EQ(grid[i * ns + j], std::min(speed_row[j], turn_row[0]));
   }
 }
+
+// Driving the blocked straight arc: with the cap, no arc may be taken faster than the straight
+// one allows (the steering is still on it); without, the free left arc may.
+TEST(CoupledVotes, TheDrivenArcCapsEveryArcsSpeedUnlessTurnedOff) {
+  ArcEvaluatorParams a;
+  ObstacleVoteParams v;
+  BackUpParams b;
+  ArcVoter capped(a, v, b), free(a, v, b);
+  free.setDrivenArcCap(false);
+  const auto k = curvatures();
+  const auto s = speeds();
+  const auto pts = post(a.front + 7.0);
+  const VehicleMotion motion{Pose2D{}, 2.0, 0.0, 0.0};  // on the straight arc, towards the post
+  std::vector<float> turn, speed, with_cap, without_cap;
+  capped.vote(pts, 0.0, motion, k, s, &turn, &speed, &with_cap);
+  free.vote(pts, 0.0, motion, k, s, &turn, &speed, &without_cap);
+  const std::size_t left = 30, ns = s.size();
+  const double fast = safeSpeed(v, capped.forwardFree()[20]) + 0.2;
+  const std::size_t j = static_cast<std::size_t>(std::lround((fast + 1.0) / 0.1));
+  EXPECT_FLOAT_EQ(with_cap[left * ns + j], -1.0f);
+  EXPECT_GT(without_cap[left * ns + j], -1.0f);
+}

@@ -11,17 +11,18 @@ import rospkg
 import yaml
 
 DEMO_CONFIG = os.path.join(rospkg.RosPack().get_path('damn_bringup'), 'config', 'demo.yaml')
+COUPLED_CONFIG = os.path.join(rospkg.RosPack().get_path('damn_bringup'), 'config', 'coupled.yaml')
 WORLDS = os.path.join(rospkg.RosPack().get_path('damn_sim'), 'worlds')
 
 
-def batch(worlds, mode, weights='', config=DEMO_CONFIG, timeout=120):
+def batch(worlds, mode, weights='', config=DEMO_CONFIG, timeout=120, arbitration='independent'):
     out = tempfile.mkdtemp(prefix='damn_closed_loop_%s_' % mode)
     args = ['rosrun', 'damn_experiments', 'run_batch'] + worlds + [
         # One run at a time, as before the Dask engine: on CI's 2 cores, with make test's other
         # load, two closed-loop runs at real_time_factor 4 made the dead end flaky.
         '--jobs', '1', '--real-time-factor', '4', '--timeout', str(timeout), '--out-dir', out,
         '--arg', 'driver:=damn', '--arg', 'behaviors_config:=' + config,
-        '--arg', 'mode:=' + mode]
+        '--arg', 'mode:=' + mode, '--arg', 'arbitration:=' + arbitration]
     if weights:
         args += ['--arg', 'weights:=' + weights]
     subprocess.run(args, check=True, timeout=900)
@@ -42,6 +43,17 @@ class TestClosedLoop(unittest.TestCase):
             for world, r in results.items():
                 self.assertTrue(r['reached_goal'], '%s %s: %s' % (weights, world, r['outcome']))
                 self.assertEqual(r['collisions'], 0, '%s %s' % (weights, world))
+
+    def test_the_coupled_arbiter_reaches_goals_and_backs_out_of_a_dead_end(self):
+        # config/coupled.yaml: obstacle avoidance and limit turn vote turn x speed grids, one
+        # coupled arbiter decides both; backing up goes through the grid too.
+        worlds = [os.path.join(WORLDS, 'slalom.yaml'),
+                  os.path.join(os.path.dirname(os.path.abspath(__file__)), 'worlds', 'dead_end.yaml')]
+        results = batch(worlds, 'damn', config=COUPLED_CONFIG, arbitration='coupled')
+        self.assertEqual(len(results), 2, results)
+        for world, r in results.items():
+            self.assertTrue(r['reached_goal'], '%s: %s' % (world, r['outcome']))
+            self.assertEqual(r['collisions'], 0, world)
 
     def test_backing_up_gets_out_of_a_dead_end_and_forward_only_does_not(self):
         world = os.path.join(os.path.dirname(os.path.abspath(__file__)), 'worlds', 'dead_end.yaml')

@@ -46,6 +46,10 @@ class ArcVoter {
   // stopped within the margin of an obstacle there.
   static constexpr double kBehindFrontBumper = 0.2;
 
+  // Coupled votes: cap each arc's safe speed by the driven arc's (the steering leaves it only
+  // gradually; the default), or judge each arc by its own free distance alone.
+  void setDrivenArcCap(bool on) { driven_arc_cap_ = on; }
+
   const std::vector<double>& forwardFree() const { return forward_; }
   const std::vector<double>& rearFree() const { return rear_; }  // empty when not evaluated
   double safeSpeed() const { return safe_speed_; }               // m/s on the driven arcs
@@ -65,6 +69,7 @@ class ArcVoter {
   std::vector<Point2f> probe_points_;
   std::vector<float> preference_;
   double safe_speed_ = 0.0;
+  bool driven_arc_cap_ = true;
 };
 
 }  // namespace damn_behaviors

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace damn_behaviors {
 
@@ -129,7 +130,8 @@ void ArcVoter::vote(const std::vector<Point2f>& points, double t, const VehicleM
   if (!grid) return;
   const std::size_t nk = curvatures.size(), nv = speeds.size();
   grid->resize(nk * nv);
-  const double driven_safe = damn_behaviors::safeSpeed(votes_, forward_[driven]);
+  const double driven_safe =
+      driven_arc_cap_ ? damn_behaviors::safeSpeed(votes_, forward_[driven]) : std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < nk; ++i) {
     float* row = grid->data() + i * nv;
     // Arc i at speed v: its own stopping distance and safe speed, and no faster than the driven

@@ -51,6 +51,9 @@ class ObstacleAvoidanceNodelet : public Behavior {
     // The arcs of the turn options (a differential drive's ends are turns in place).
     drive_.curvatures(turn_->values, &curvatures_);
     voter_ = std::make_unique<ArcVoter>(arc_, votes_, back_up_);
+    bool driven_arc_cap = true;  // ~coupled_driven_arc_cap: coupled votes only (arc_voter.h)
+    readParam(pnh, "coupled_driven_arc_cap", &driven_arc_cap);
+    voter_->setDrivenArcCap(driven_arc_cap);
     memory_ = std::make_unique<ObstacleMemory>(memory_params_);
     vehicle_.subscribe(nh, reporter());
     sources_.start(nh, tf(), reporter(), "behavior '" + behaviorName() + "'",
