@@ -83,5 +83,6 @@ void grid(benchmark::internal::Benchmark* b) {
 
 BENCHMARK(BM_Arbitrate)->Apply(grid);
 BENCHMARK(BM_ArbitrateCoupled)->Arg(2)->Arg(10);
+BENCHMARK(BM_WeightedSumOnly)->Args({2, 81 * 61})->Args({10, 81 * 61});  // the coupled grid's baseline
 BENCHMARK(BM_WeightedSumOnly)->Apply(grid);
 BENCHMARK_MAIN();

@@ -342,3 +342,31 @@ TEST(CoupledArbiter, EverythingVetoedIsInvalid) {
   EXPECT_FALSE(r.fusion.valid);
   EXPECT_EQ(r.fusion.peak_index, -1);
 }
+
+// The baselines on the grid: priority takes the heaviest behavior's best pair (lighter ones
+// break its ties), average the weighted mean of each behavior's best pair.
+TEST(CoupledArbiter, PriorityAndAverageModesWorkOnTheGrid) {
+  ArbiterParams p = coupledParams(0.0, 0.0);
+  p.behaviors = {{"heavy", 0.7}, {"light", 0.3}};
+  std::vector<float> heavy(kTurns * kSpeeds, 0.0f), light(kTurns * kSpeeds, 0.0f);
+  for (int j = 0; j < kSpeeds; ++j) heavy[60 * kSpeeds + j] = 1.0f;  // turn 0.1, any speed
+  light[20 * kSpeeds + 40] = 1.0f;                                   // turn -0.1 at 3 m/s
+  light[60 * kSpeeds + 30] = 0.5f;                                   // turn 0.1 at 2 m/s
+  p.mode = ArbitrationMode::kPriority;
+  ArbiterCore priority(p);
+  ASSERT_EQ(priority.submit(grid("heavy", 0.0, heavy), 0.0), RejectReason::kNone);
+  ASSERT_EQ(priority.submit(grid("light", 0.0, light), 0.0), RejectReason::kNone);
+  const ArbitrationResult& r = priority.arbitrate(0.0);
+  ASSERT_TRUE(r.fusion.valid);
+  EXPECT_NEAR(r.commands[0], 0.1, 1e-9);  // heavy's turn; light breaks the tie of its speeds
+  EXPECT_NEAR(r.commands[1], 2.0, 1e-9);
+  p.mode = ArbitrationMode::kAverage;
+  ArbiterCore average(p);
+  ASSERT_EQ(average.submit(grid("heavy", 0.0, heavy), 0.0), RejectReason::kNone);
+  ASSERT_EQ(average.submit(grid("light", 0.0, light), 0.0), RejectReason::kNone);
+  const ArbitrationResult& a = average.arbitrate(0.0);
+  ASSERT_TRUE(a.fusion.valid);
+  // heavy's best: turn 0.1 at the speed nearest the previous command (0 m/s); light's: (-0.1, 3).
+  EXPECT_NEAR(a.commands[0], 0.7 * 0.1 + 0.3 * -0.1, 1e-9);
+  EXPECT_NEAR(a.commands[1], 0.7 * 0.0 + 0.3 * 3.0, 1e-9);
+}

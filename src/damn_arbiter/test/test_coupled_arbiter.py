@@ -13,6 +13,7 @@ import threading
 import time
 import unittest
 
+import dynamic_reconfigure.client
 import rospy
 import rostest
 from damn_msgs.msg import ArbiterState, Command, VoteArray, VoteAxis, VoteGrid
@@ -261,6 +262,15 @@ class TestCoupledArbiter(unittest.TestCase):
                 self.assertAlmostEqual(k, -0.1, delta=0.006)
         finally:
             shutil.rmtree(tmp)
+
+    def test_7_dynamic_reconfigure_sets_both_sigmas_and_the_mode(self):
+        client = dynamic_reconfigure.client.Client('coupled_arbiter', timeout=10)
+        client.update_configuration({'smoothing_sigma': 0.02, 'smoothing_sigma_2': 0.3, 'mode': 'priority'})
+        s = self.state.after(time.time(), lambda m: m.mode == 'priority' and list(m.axis_sigmas) == [0.02, 0.3], 5,
+                             'the reconfigured sigmas and mode in the state')
+        self.assertAlmostEqual(s.smoothing_sigma, 0.02)
+        client.update_configuration({'smoothing_sigma': 0.0, 'smoothing_sigma_2': 0.0, 'mode': 'damn'})
+        self.state.after(time.time(), lambda m: m.mode == 'damn' and list(m.axis_sigmas) == [0.0, 0.0], 5, 'back')
 
 
 if __name__ == '__main__':
