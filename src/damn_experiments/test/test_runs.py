@@ -71,5 +71,27 @@ class TestRuns(unittest.TestCase):
             self.assertEqual(f.read(), 'not really a png')
 
 
+class TestFreePort(unittest.TestCase):
+    """run_task.free_port: a run's roscore port, out of the kernel's bind(0) range."""
+
+    def test_below_the_ephemeral_range_and_free(self):
+        import socket
+        from damn_experiments import run_task
+        ephemeral = run_task.ephemeral_ports()
+        self.assertIsNotNone(ephemeral)  # Linux says where bind(0) ports come from
+        for _ in range(20):
+            port = run_task.free_port()
+            self.assertGreaterEqual(port, 1024)
+            self.assertLess(port, ephemeral[0])
+            with socket.socket() as s:
+                s.bind(('127.0.0.1', port))  # and it is free
+
+    def test_without_the_range_it_falls_back_to_the_kernels_choice(self):
+        from damn_experiments import run_task
+        self.assertIsNone(run_task.ephemeral_ports('/nonexistent/ip_local_port_range'))
+        self.assertGreater(run_task.free_port(), 0)
+
+
+
 if __name__ == '__main__':
     unittest.main()

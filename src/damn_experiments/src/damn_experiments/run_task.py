@@ -4,6 +4,7 @@ wall-clock limit. Returns what the submitting machine writes (no shared files): 
 the launch output and the files of the run's outputs."""
 import ctypes
 import os
+import random
 import shutil
 import signal
 import socket
@@ -36,7 +37,32 @@ def stop(ids):
     return len(procs)
 
 
-def free_port():
+def ephemeral_ports(path='/proc/sys/net/ipv4/ip_local_port_range'):
+    """(low, high) of the ports the kernel hands out for bind(0); None if it does not say."""
+    try:
+        with open(path) as f:
+            low, high = (int(x) for x in f.read().split()[:2])
+        return low, high
+    except (OSError, ValueError):
+        return None
+
+
+def free_port(rng=random.SystemRandom()):
+    """A free port for a run's roscore, below the kernel's ephemeral range where it has one.
+    A port from bind(0) is free only until the kernel gives it to another socket: a node of a
+    run beside it (every node's XML-RPC server binds port 0), whose server then answered this
+    run's roslaunch as its master ('method "hasParam" is not supported': the run left no
+    result, one in 144 of a claims batch). Below the range no such bind takes it."""
+    ephemeral = ephemeral_ports()
+    if ephemeral and ephemeral[0] > 2048:
+        for _ in range(100):
+            port = rng.randrange(1024, ephemeral[0])
+            with socket.socket() as s:
+                try:
+                    s.bind(('127.0.0.1', port))
+                except OSError:
+                    continue
+                return port
     s = socket.socket()
     s.bind(('127.0.0.1', 0))
     port = s.getsockname()[1]
