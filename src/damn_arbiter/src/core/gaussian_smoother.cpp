@@ -82,19 +82,27 @@ GaussianSmoother::GaussianSmoother(const CommandSpace& space, const std::vector<
 }
 
 void GaussianSmoother::apply(const std::vector<double>& in, std::vector<double>* out) {
-  *out = in;
-  if (!enabled_) return;
+  if (!enabled_) {
+    *out = in;
+    return;
+  }
+  // The first pass reads `in` itself; each pass writes scratch_, which then becomes *out.
+  const double* src = in.data();
+  out->resize(in.size());
   scratch_.resize(in.size());
+  bool passed = false;
   for (std::size_t d = 0; d < space_.dims(); ++d) {
     const AxisKernel& k = kernels_[d];
     if (k.radius == 0) continue;
-    const double* src = out->data();
     const int count = space_.axis(d).count;
     const std::ptrdiff_t stride = static_cast<std::ptrdiff_t>(space_.stride(d));
     const std::size_t lines = in.size() / (static_cast<std::size_t>(count) * static_cast<std::size_t>(stride));
     smoothAxis(src, scratch_.data(), count, stride, lines, k.taps.data() + k.radius, k.radius, k.norm.data());
     out->swap(scratch_);
+    src = out->data();
+    passed = true;
   }
+  if (!passed) *out = in;
 }
 
 }  // namespace damn_arbiter
