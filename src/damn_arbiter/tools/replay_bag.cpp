@@ -328,9 +328,7 @@ class SpaceReplay {
     }
     try {
       if (!axes.empty()) {
-        std::vector<double> now_sigmas;
-        for (const AxisParams& a : core_->axes()) now_sigmas.push_back(a.smoothing_sigma);
-        if (sigmas != now_sigmas) core_->setSmoothingSigmas(sigmas);
+        if (sigmas != core_->smoothingSigmas()) core_->setSmoothingSigmas(sigmas);
       } else if (s.smoothing_sigma != core_->params().smoothing_sigma) {
         core_->setSmoothingSigma(s.smoothing_sigma);
       }

@@ -41,8 +41,11 @@ struct BehaviorStatus : BehaviorRecord {
   // or their mean), else its newest accepted votes.
   std::vector<float> votes;
   std::uint64_t accepted = 0;
-  std::uint64_t cast_key = 0;  // which part and message `votes` holds (a copy is skipped when unchanged)
-  double rate_hz = 0.0;        // smoothed rate of accepted messages
+  // What `votes` was cast from: the fresh parts (bit k = parts[k]) and `accepted` then; a cycle
+  // with the same ones skips the copy.
+  std::uint32_t cast_parts = 0;
+  std::uint64_t cast_accepted = 0;
+  double rate_hz = 0.0;  // smoothed rate of accepted messages
   double last_receipt = -1.0;
 };
 
@@ -70,6 +73,7 @@ class ArbiterCore {
   // Run-time changes (dynamic_reconfigure). Throws std::invalid_argument on bad values.
   void setSmoothingSigma(double sigma);                        // on the first axis
   void setSmoothingSigmas(const std::vector<double>& sigmas);  // one per axis
+  std::vector<double> smoothingSigmas() const;                 // in force, one per axis
   void setVoteTimeout(double timeout);
   void setMode(ArbitrationMode mode) { params_.mode = mode; }
 

@@ -23,7 +23,8 @@ enum class RejectReason {
   kFutureStamp,      // stamped more than vote_timeout after the arbiter's clock
   kBadPolygon,       // ground votes: a polygon with fewer than 3 vertices
   kBadPatch,         // ground votes: patch resolution <= 0 or width * height != number of votes
-  kBadGrid,          // pan-tilt votes or a VoteGrid: min >= max, count < 2 or count product != votes
+  kBadGrid,          // pan-tilt votes: min >= max, count < 2 or count product != votes; a VoteGrid:
+                     // count < 2 or count product != votes (its min >= max is kBadRange, as a VoteArray's)
   kTransform,        // ground votes: no transform from the message's frame into odom
   kLifetimeTooLong,  // lifetime above the arbiter's max_lifetime: a vote must not outlive its sender
   kWrongSender,      // sent by a node other than the one(s) the behavior is bound to

@@ -101,7 +101,7 @@ RejectReason ArbiterCore::submit(const Ballot& ballot, double now) {
   ++b->accepted;
   if (!b->active) {  // shown as its newest votes until a cycle casts them
     b->votes = p.votes;
-    b->cast_key = 0;
+    b->cast_parts = 0;
   }
   if (b->last_receipt >= 0.0 && now > b->last_receipt) {
     const double inst = 1.0 / (now - b->last_receipt);
@@ -113,18 +113,18 @@ RejectReason ArbiterCore::submit(const Ballot& ballot, double now) {
 
 const std::vector<float>* ArbiterCore::castVotes(BehaviorStatus* b, double now) {
   fresh_.clear();
-  std::uint64_t key = 0;
+  std::uint32_t parts = 0;
   for (std::size_t k = 0; k < b->parts.size(); ++k) {
     const VotePart& p = b->parts[k];
     const double lifetime = p.lifetime > 0.0 ? p.lifetime : params_.vote_timeout;
     if (!p.has_votes || now - p.stamp > lifetime) continue;
     fresh_.push_back(&p);
-    key = key * 31 + (k + 1);
+    parts |= 1u << k;
   }
   if (fresh_.empty()) return nullptr;
-  key = key * 1000003 + b->accepted;  // a new message in any part changes it
-  if (key == b->cast_key) return &b->votes;
-  b->cast_key = key;
+  if (parts == b->cast_parts && b->accepted == b->cast_accepted) return &b->votes;  // nothing new
+  b->cast_parts = parts;
+  b->cast_accepted = b->accepted;
   if (fresh_.size() == 1) {
     b->votes = fresh_[0]->votes;
     return &b->votes;
@@ -188,8 +188,10 @@ bool ArbiterCore::setWeights(const std::vector<std::string>& names, const std::v
   return true;
 }
 
+std::vector<double> ArbiterCore::smoothingSigmas() const { return sigmasOf(axes_); }
+
 void ArbiterCore::setSmoothingSigma(double sigma) {
-  std::vector<double> sigmas = sigmasOf(axes_);
+  std::vector<double> sigmas = smoothingSigmas();
   sigmas[0] = sigma;
   setSmoothingSigmas(sigmas);
 }

@@ -337,8 +337,7 @@ class ArbiterNodelet : public nodelet::Nodelet {
 
   void onReconfigure(ArbiterConfig& config, uint32_t) {
     try {
-      std::vector<double> sigmas;
-      for (const AxisParams& a : core_->axes()) sigmas.push_back(a.smoothing_sigma);
+      std::vector<double> sigmas = core_->smoothingSigmas();
       sigmas[0] = config.smoothing_sigma;
       if (sigmas.size() > 1) sigmas[1] = config.smoothing_sigma_2;
       core_->setSmoothingSigmas(sigmas);

@@ -74,6 +74,9 @@ class Behavior : public VoterNodelet {
   // Declares a grid (see 2b. above) on `axes`, published on damn/<name>/votes; the axes stop
   // being published on their own. Call from setup(), after addSpace().
   Grid& addGrid(const std::string& name, const std::vector<Space*>& axes);
+  // ~coupled_space (default ""): "" = vote the two lines turn and speed; a coupled arbiter's
+  // space (e.g. drive) = one turn x speed grid there instead. The grid, or nullptr.
+  Grid* addCoupledGrid(Space* turn, Space* speed);
 
   // Votes now (see 3. above); `stamp`: the input's header stamp.
   void voteOnInput(const ros::Time& stamp);

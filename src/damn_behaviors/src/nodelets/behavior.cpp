@@ -64,6 +64,12 @@ Behavior::Grid& Behavior::addGrid(const std::string& name, const std::vector<Spa
   return *grid_;
 }
 
+Behavior::Grid* Behavior::addCoupledGrid(Space* turn, Space* speed) {
+  std::string coupled;
+  readParam(getPrivateNodeHandle(), "coupled_space", &coupled);
+  return coupled.empty() ? nullptr : &addGrid(coupled, {turn, speed});
+}
+
 bool Behavior::publishable(const Space& s, std::string* why) const {
   return publishable(s.votes, s.values.size(), why);
 }

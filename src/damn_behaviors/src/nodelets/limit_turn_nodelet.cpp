@@ -3,7 +3,6 @@
 #include <pluginlib/class_list_macros.hpp>
 
 #include <cmath>
-#include <string>
 
 #include "damn_behaviors/behavior.h"
 #include "damn_behaviors/limit_turn.h"
@@ -27,11 +26,7 @@ class LimitTurnNodelet : public Behavior {
     // The whole speed space, reverse too: lateral acceleration grows with speed squared
     // whichever way the vehicle drives.
     speed_ = &addSpace(drive_.speedSpace());
-    // ~coupled_space: "" = 1-D votes on turn and speed; else one VoteGrid turn x speed for the
-    // coupled arbiter of that space (e.g. drive).
-    std::string coupled;
-    readParam(pnh, "coupled_space", &coupled);
-    if (!coupled.empty()) grid_ = &addGrid(coupled, {turn_, speed_});
+    grid_ = addCoupledGrid(turn_, speed_);  // ~coupled_space
     vehicle_.subscribe(nh, reporter());
   }
 

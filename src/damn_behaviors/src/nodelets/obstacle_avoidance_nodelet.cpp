@@ -43,11 +43,8 @@ class ObstacleAvoidanceNodelet : public Behavior {
     drive_ = damn_common::readDriveModel(pnh);
     turn_ = &addSpace(drive_.turnSpace());
     speed_ = &addSpace(drive_.speedSpace());
-    // ~coupled_space: "" = 1-D votes on turn and speed; else one VoteGrid turn x speed for the
-    // coupled arbiter of that space (e.g. drive): each arc's speeds judged by its own free distance.
-    std::string coupled;
-    readParam(pnh, "coupled_space", &coupled);
-    if (!coupled.empty()) grid_ = &addGrid(coupled, {turn_, speed_});
+    // ~coupled_space: each arc's speeds judged by its own free distance (arc_voter.h).
+    grid_ = addCoupledGrid(turn_, speed_);
     // The arcs of the turn options (a differential drive's ends are turns in place).
     drive_.curvatures(turn_->values, &curvatures_);
     voter_ = std::make_unique<ArcVoter>(arc_, votes_, back_up_);
